@@ -1,0 +1,36 @@
+// Rigorous bounds on eigenvalues and singular values of small dense matrices.
+//
+// Method (symmetric S, possibly an interval matrix): take the midpoint Sm, compute an
+// approximate eigendecomposition Sm ~ V diag(l) V^T in floating point, then bound in
+// interval arithmetic
+//   eta = ||V^T V - I||_F   (V is nearly orthogonal),   e = ||Sm - V diag(l) V^T||_F,
+//   r   = distance from Sm to any member of S (Frobenius).
+// By Ostrowski's theorem the k-th eigenvalue of V diag(l) V^T is theta_k l_k with
+// theta_k in [1 - eta, 1 + eta] (when eta < 1), and by Weyl's inequality every member of S
+// has its k-th eigenvalue within e + r of that. Nothing here trusts the floating-point
+// eigensolver beyond providing V and l.
+#pragma once
+
+#include "cstab/numeric/interval.hpp"
+
+#include <Eigen/Core>
+
+namespace cstab {
+
+struct EigenvalueBounds {
+  double min_lower;  // <= lambda_min of every member
+  double max_upper;  // >= lambda_max of every member
+};
+
+// S must be square; only its symmetric part is meaningful (the true matrix is assumed
+// symmetric, as for Gram matrices and Lyapunov residuals). Throws std::runtime_error when
+// the eigenvectors are too far from orthogonal to conclude (never seen for n <= 50).
+EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S);
+
+// Bracket [lower, upper] on sigma_max of every member of M (point or interval matrix).
+// upper = sqrt of the eigenvalue bound of the smaller Gram matrix; lower = ||M v|| / ||v||
+// at the floating-point top right singular vector v, using the mignitude of each entry.
+Interval sigmaMaxBracket(const IMatrix& M);
+Interval sigmaMaxBracket(const Eigen::MatrixXd& M);
+
+}  // namespace cstab

@@ -1,0 +1,81 @@
+#include "cstab/numeric/linalg_bounds.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include <stdexcept>
+
+namespace cstab {
+
+using rnd::down;
+using rnd::up;
+
+EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S) {
+  const Eigen::Index n = S.rows();
+  if (n != S.cols()) throw std::invalid_argument("symmetricEigenvalueBounds: matrix is not square");
+  if (n == 0) return {0.0, 0.0};
+  Eigen::MatrixXd Sm = midpoints(S);
+  Sm = (0.5 * (Sm + Sm.transpose())).eval();
+  // distance from Sm to any member: |x - Sm_ij| <= max(|hi - m|, |m - lo|)
+  double r2 = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double d = std::max(up(S(i, j).hi() - Sm(i, j)), up(Sm(i, j) - S(i, j).lo()));
+      r2 = up(r2 + up(d * d));
+    }
+  const double r = rnd::sqrt_up(r2);
+
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Sm);
+  if (es.info() != Eigen::Success) throw std::runtime_error("symmetric eigensolver failed");
+  const Eigen::MatrixXd& V = es.eigenvectors();
+  const Eigen::VectorXd& l = es.eigenvalues();
+
+  // eta >= ||V^T V - I||_F
+  IMatrix G = mulExact(V.transpose(), V);
+  for (Eigen::Index i = 0; i < n; ++i) G(i, i) -= Interval(1.0);
+  const double eta = frobeniusUpper(G);
+  if (!(eta < 0.5)) throw std::runtime_error("eigenvector basis too far from orthogonal to bound eigenvalues");
+
+  // e >= ||Sm - V diag(l) V^T||_F
+  IMatrix VL(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) VL(i, j) = Interval(V(i, j)) * Interval(l(j));
+  IMatrix R = toInterval(Sm) - mul(VL, toInterval(V.transpose()));
+  const double e = frobeniusUpper(R);
+  const double pert = up(e + r);
+
+  const double lmin = l(0), lmax = l(n - 1);
+  const double base_min = lmin >= 0.0 ? down(lmin * down(1.0 - eta)) : down(lmin * up(1.0 + eta));
+  const double base_max = lmax >= 0.0 ? up(lmax * up(1.0 + eta)) : up(lmax * down(1.0 - eta));
+  return {down(base_min - pert), up(base_max + pert)};
+}
+
+Interval sigmaMaxBracket(const IMatrix& M) {
+  const Eigen::Index p = M.rows(), m = M.cols();
+  if (p == 0 || m == 0) return Interval(0.0);
+  // upper: Gram matrix of the smaller side
+  IMatrix Gm = (m <= p) ? mul(M.transpose(), M) : mul(M, M.transpose());
+  const EigenvalueBounds eb = symmetricEigenvalueBounds(Gm);
+  const double upper = rnd::sqrt_up(std::max(0.0, eb.max_upper));
+  // lower: ||M v|| / ||v||
+  Eigen::MatrixXd Mm = midpoints(M);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Mm, Eigen::ComputeThinV);
+  Eigen::VectorXd v = svd.matrixV().col(0);
+  double num2 = 0.0;
+  for (Eigen::Index i = 0; i < p; ++i) {
+    Interval s(0.0);
+    for (Eigen::Index j = 0; j < m; ++j) s += M(i, j) * Interval(v(j));
+    const double g = s.mig();
+    num2 = down(num2 + down(g * g));
+  }
+  double den2 = 0.0;
+  for (Eigen::Index j = 0; j < m; ++j) den2 = up(den2 + up(v(j) * v(j)));
+  double lower = den2 > 0.0 ? rnd::div_down(rnd::sqrt_down(num2), rnd::sqrt_up(den2)) : 0.0;
+  lower = std::max(0.0, lower);
+  if (lower > upper) throw std::runtime_error("sigmaMaxBracket: lower bound exceeds upper bound (inconsistent enclosure)");
+  return Interval(lower, upper);
+}
+
+Interval sigmaMaxBracket(const Eigen::MatrixXd& M) { return sigmaMaxBracket(toInterval(M)); }
+
+}  // namespace cstab

@@ -1,0 +1,21 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# One executable per module; Catch2WithMain keeps the (slow) main out of our sources.
+function(cstab_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE cstab::core Catch2::Catch2WithMain)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -ffp-contract=off)
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+cstab_test(test_interval test_interval.cpp)
+cstab_test(test_linalg_bounds test_linalg_bounds.cpp)
+cstab_test(test_ahat test_ahat.cpp)
+cstab_test(test_pd_loop test_pd_loop.cpp)
+cstab_test(test_criteria test_criteria.cpp)
+cstab_test(test_problem test_problem.cpp)
+
+# The command-line contract: exit codes and messages of cstab-synth.
+add_test(NAME cli.cstab_synth
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cstab_synth.sh $<TARGET_FILE:cstab-synth> ${PROJECT_SOURCE_DIR})

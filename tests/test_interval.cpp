@@ -1,0 +1,86 @@
+// Outward rounding: every operation encloses the exact result, computed here in long double
+// (64-bit significand: the exact product or sum of two doubles is within 2^-11 ulp of it,
+// while our bounds are at least half an ulp away from the round-to-nearest result).
+#include "cstab/numeric/interval.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+using cstab::Interval;
+
+namespace {
+bool encloses(const Interval& x, long double v) { return (long double)x.lo() <= v && v <= (long double)x.hi(); }
+
+struct Sampler {
+  std::mt19937_64 rng{12345};
+  double value() {
+    std::uniform_real_distribution<double> m(-1.0, 1.0);
+    std::uniform_int_distribution<int> e(-30, 30);
+    return std::ldexp(m(rng), e(rng));
+  }
+  Interval interval() {
+    double a = value(), b = value();
+    if (a > b) std::swap(a, b);
+    return Interval(a, b);
+  }
+  double inside(const Interval& x) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double t = u(rng);
+    const double v = x.lo() + t * (x.hi() - x.lo());
+    return std::min(std::max(v, x.lo()), x.hi());
+  }
+};
+}  // namespace
+
+TEST_CASE("interval operations enclose the exact result at random points", "[interval]") {
+  Sampler s;
+  for (int i = 0; i < 20000; ++i) {
+    const Interval x = s.interval(), y = s.interval();
+    const double a = s.inside(x), b = s.inside(y);
+    const long double A = a, B = b;
+    REQUIRE(encloses(x + y, A + B));
+    REQUIRE(encloses(x - y, A - B));
+    REQUIRE(encloses(x * y, A * B));
+    REQUIRE(encloses(sqr(x), A * A));
+    if (!y.contains_zero()) REQUIRE(encloses(x / y, A / B));
+    const Interval ax = abs(x);
+    REQUIRE(encloses(sqrt(ax), std::sqrt((long double)s.inside(ax))) == true);
+  }
+}
+
+TEST_CASE("sqrt encloses at the bounds and rejects negative arguments", "[interval]") {
+  Sampler s;
+  for (int i = 0; i < 20000; ++i) {
+    const double a = std::fabs(s.value());
+    REQUIRE(encloses(sqrt(Interval(a)), std::sqrt((long double)a)));
+  }
+  REQUIRE_THROWS_AS(sqrt(Interval(-1.0, 1.0)), std::domain_error);
+  REQUIRE(sqrt_nonneg(Interval(-1e-300, 4.0)).hi() >= 2.0);
+  REQUIRE_THROWS_AS(Interval(1.0) / Interval(-1.0, 1.0), std::domain_error);
+  REQUIRE_THROWS_AS(Interval(2.0, 1.0), std::domain_error);
+}
+
+TEST_CASE("round-to-nearest without widening is caught by the enclosure check", "[interval][broken]") {
+  // The same check applied to point results of round-to-nearest (no outward step) must fail
+  // somewhere: this is what the outward rounding is for.
+  Sampler s;
+  int misses = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = s.value(), b = s.value();
+    const Interval naive(a * b, a * b);
+    if (!encloses(naive, (long double)a * (long double)b)) ++misses;
+  }
+  REQUIRE(misses > 0);
+}
+
+TEST_CASE("exact zero stays exact and the degenerate cases", "[interval]") {
+  const Interval z(0.0);
+  REQUIRE((z * Interval(1.0, 2.0)).hi() == 0.0);
+  REQUIRE((z + Interval(1.0, 2.0)).lo() == 1.0);
+  REQUIRE((Interval(3.0) * Interval(4.0)).contains(12.0));
+  REQUIRE(Interval(1.0, 3.0).mid() == 2.0);
+  REQUIRE(pow_int(Interval(-2.0, 1.0), 2).lo() >= 0.0);
+  REQUIRE(pow_int(Interval(-2.0, 1.0), 2).hi() >= 4.0);
+}
