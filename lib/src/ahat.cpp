@@ -24,7 +24,7 @@ using Eigen::MatrixXd;
 
 namespace {
 
-constexpr int kDeg = 24;          // Taylor degree of e^{A tau} on one grid interval
+constexpr int kDeg = 24;          // Taylor degree of e^{A h0} for the propagation (remainder ~1e-18)
 constexpr double kTheta = 2.0;    // ||A||_F * h0 (bounds the Taylor remainder)
 constexpr int kQuad = 8;          // 2N: order of the Taylor integration of vector norms
 constexpr long kMaxGridSteps = 4000000;
@@ -150,6 +150,7 @@ struct CellEval {
   Interval range;               // encloses f(s) over the cell
   Interval integral;            // encloses the integral of f over the cell (s units)
   double split = -1.0;          // suggested split point (a root of a scalar term), or -1
+  int sign = 0;                 // scalar blocks: the sign of g on the cell when it keeps one
 };
 
 // Bracket of the integral of ||v(s)|| over [a, b], v a polynomial vector, plus its range.
@@ -163,6 +164,7 @@ CellEval vectorNormCell(const TermData& t, double a, double b) {
     const Interval pr = polyRange(q, a, b, d1);
     const Interval I = polyIntegral(q, a, b);
     out.range = abs(pr);
+    out.sign = pr.positive() ? 1 : (pr.negative() ? -1 : 0);
     if (!pr.contains_zero()) {
       out.integral = abs(I);  // g keeps its sign: integral of |g| = |integral of g|
     } else {
@@ -427,16 +429,21 @@ struct Propagator {
   MatrixXd X;       // midpoint state e^{A t_k} B
   double rP = 0.0;  // ||X_k - X||_P <= rP
 
-  void init(const Block& blk, double h) {
+  int deg = kDeg;   // degree of the Taylor model of g on one grid interval
+  static double expRemainder(double theta, int d) {  // theta^(d+1)/(d+1)! / (1 - theta/(d+2))
+    Interval t(1.0);
+    for (int j = 1; j <= d + 1; ++j) t = t * Interval(theta) / Interval(static_cast<double>(j));
+    return (t / (Interval(1.0) - Interval(theta) / Interval(static_cast<double>(d + 2)))).hi();
+  }
+  void init(const Block& blk, double h, double rel_gap) {
     b = &blk;
     h0 = h;
     theta = up(blk.aF * h0);
-    // Taylor remainder of exp: theta^(d+1)/(d+1)! / (1 - theta/(d+2))
-    Interval t(1.0);
-    for (int j = 1; j <= kDeg + 1; ++j) t = t * Interval(theta) / Interval(static_cast<double>(j));
-    const Interval tail = t / (Interval(1.0) - Interval(theta) / Interval(static_cast<double>(kDeg + 2)));
-    remTM = tail.hi();
-    remE = tail.hi();
+    remE = expRemainder(theta, kDeg);
+    // the model's remainder enters the gap relative to ||C|| ||X||: keep it 1e-4 below it
+    deg = 8;
+    while (deg < 30 && expRemainder(theta, deg) > 1e-4 * rel_gap) ++deg;
+    remTM = expRemainder(theta, deg);
     const Index n = blk.A.rows();
     Ah = toInterval(blk.A) * Interval(h0);
     IMatrix S = IMatrix::Identity(n, n), term = IMatrix::Identity(n, n);
@@ -473,37 +480,61 @@ struct Propagator {
   GridData grid() const {
     const Block& blk = *b;
     const Index p = blk.C.rows(), m = blk.B.cols();
-    // coefficients coef_j = C (A h0)^j X / j!, as polynomials entry(r, c)[j]
+    // Coefficients coef_j = C Z_j, Z_j = (A h0)^j X / j!, computed in floating point with a
+    // running error bound (norms are Frobenius, rounded up):
+    //   Y_j = fl(B_j Y_{j-1}), B_j = fl(A * fl(h0 / j)),
+    //   ||Z_j - Y_j|| <= (theta/j) ||Z_{j-1} - Y_{j-1}|| + (gamma_{n+1} + 3u) || |B_j| |Y_{j-1}| ||,
+    //   ||C Z_j - fl(C Y_j)|| <= ||C|| ||Z_j - Y_j|| + gamma_{n+1} || |C| |Y_j| ||.
+    // delta bounds sup_{s in [0,1]} of the matrix error of the polynomial (s^j <= 1).
     const Index n = blk.A.rows();
-    std::vector<Interval> Y(n * m), Yn(n * m);  // column-major n x m
-    for (Index c = 0; c < m; ++c)
-      for (Index r = 0; r < n; ++r) Y[r + n * c] = Interval(X(r, c));
-    std::vector<IPoly> polys(p * m, IPoly(kDeg + 1));  // row-major p x m
+    const double gn = up(gammaUp(static_cast<int>(n) + 1) + 3.0 * kU);
+    const double gc = gammaUp(static_cast<int>(n) + 1);
+    const double gw = up(1.0 + gammaUp(static_cast<int>(n) + 2));  // rounding of |L||R| itself
+    std::vector<double> Y(X.data(), X.data() + n * m), Yn(n * m), Bj(n * n);  // column-major
+    const double* A = blk.A.data();
+    const double* C = blk.C.data();
+    std::vector<IPoly> polys(p * m, IPoly(deg + 1));  // row-major p x m, point coefficients
+    double errY = 0.0, delta = 0.0;
     auto emit = [&](int j) {
-      for (Index r = 0; r < p; ++r)
-        for (Index c = 0; c < m; ++c) {
-          Interval acc(0.0);
-          for (Index k = 0; k < n; ++k)
-            if (blk.C(r, k) != 0.0) acc += Interval(blk.C(r, k)) * Y[k + n * c];
-          polys[r * m + c][j] = acc;
+      double w2 = 0.0;  // || |C| |Y| ||_F^2
+      for (Index c = 0; c < m; ++c)
+        for (Index r = 0; r < p; ++r) {
+          double v = 0.0, w = 0.0;
+          for (Index k = 0; k < n; ++k) {
+            v += C[r + p * k] * Y[k + n * c];
+            w += std::fabs(C[r + p * k]) * std::fabs(Y[k + n * c]);
+          }
+          polys[r * m + c][j] = Interval(v);
+          w2 += w * w;
         }
+      const double wF = up(rnd::sqrt_up(up(w2 * gw)) * gw);
+      delta = up(delta + up(up(blk.cF * errY) + up(gc * wF)));
     };
     emit(0);
-    for (int j = 1; j <= kDeg; ++j) {
-      const Interval inv_j = Interval(1.0) / Interval(static_cast<double>(j));
+    for (int j = 1; j <= deg; ++j) {
+      const double hj = h0 / j;
+      for (Index i = 0; i < n * n; ++i) Bj[i] = A[i] * hj;
+      double w2 = 0.0;  // || |B_j| |Y| ||_F^2
       for (Index c = 0; c < m; ++c)
         for (Index r = 0; r < n; ++r) {
-          Interval acc(0.0);
-          for (Index k = 0; k < n; ++k) acc += Ah(r, k) * Y[k + n * c];
-          Yn[r + n * c] = acc * inv_j;
+          double v = 0.0, w = 0.0;
+          for (Index k = 0; k < n; ++k) {
+            v += Bj[r + n * k] * Y[k + n * c];
+            w += std::fabs(Bj[r + n * k]) * std::fabs(Y[k + n * c]);
+          }
+          Yn[r + n * c] = v;
+          w2 += w * w;
         }
-      std::swap(Y, Yn);
+      const double wF = up(rnd::sqrt_up(up(w2 * gw)) * gw);
+      errY = up(up(up(theta / j) * errY) + up(gn * wF));
+      Y.swap(Yn);
       emit(j);
     }
     auto entry = [&](Index r, Index c) -> const IPoly& { return polys[r * m + c]; };
     GridData g;
     // g(t_k + h0 s) = sum_j coef_j s^j + R, ||R|| <= ||C|| (||X|| remTM + kappa eps)
     double rho = up(blk.cF * up(up(frobeniusUpper(X) * remTM) + up(blk.kappa * eps2())));
+    rho = up(rho + delta);
     double rad = 0.0;
     switch (blk.kind) {
       case BlockKind::Scalar:
@@ -518,8 +549,8 @@ struct Propagator {
       case BlockKind::TwoByTwo: {
         // sigma_max = (||(a+d, b-c)|| + ||(a-d, b+c)||) / 2
         const IPoly &a = entry(0, 0), &bb = entry(0, 1), &c = entry(1, 0), &d = entry(1, 1);
-        IPoly s1(kDeg + 1), s2(kDeg + 1), s3(kDeg + 1), s4(kDeg + 1);
-        for (int j = 0; j <= kDeg; ++j) {
+        IPoly s1(deg + 1), s2(deg + 1), s3(deg + 1), s4(deg + 1);
+        for (int j = 0; j <= deg; ++j) {
           s1[j] = a[j] + d[j];
           s2[j] = bb[j] - c[j];
           s3[j] = a[j] - d[j];
@@ -630,7 +661,7 @@ AhatResult ahatNorm(const StateSpace& G_in, const AhatOptions& opt) {
   const double h0 = kTheta / aFmax;
   const Interval h0i(h0);
   std::vector<Propagator> props(dec.blocks.size());
-  for (size_t i = 0; i < dec.blocks.size(); ++i) props[i].init(dec.blocks[i], h0);
+  for (size_t i = 0; i < dec.blocks.size(); ++i) props[i].init(dec.blocks[i], h0, opt.rel_gap);
 
   std::vector<std::vector<GridData>> grids(dec.blocks.size());
   auto evaluate = [&](long k, double a, double b) {
@@ -650,6 +681,51 @@ AhatResult ahatNorm(const StateSpace& G_in, const AhatOptions& opt) {
       bool dominant = true;
       for (size_t i = 0; i < nb; ++i)
         if (i != best && ev[i].range.hi() > maxlo) dominant = false;
+      if (!dominant) {
+        // Scalar blocks that keep their sign: compare them directly, |g_b| - |g_i| =
+        // s_b p_b - s_i p_i, a polynomial (its range is much tighter than the difference of
+        // the two ranges near a crossing), and split at the crossing when it is not proved.
+        size_t top = 0;
+        double tophi = -1.0;
+        for (size_t i = 0; i < nb; ++i)
+          if (ev[i].range.hi() > tophi) { tophi = ev[i].range.hi(); top = i; }
+        bool scalar_ok = true;
+        for (size_t i = 0; i < nb && scalar_ok; ++i)
+          if (ev[i].range.hi() >= maxlo && (dec.blocks[i].kind != BlockKind::Scalar || ev[i].sign == 0))
+            scalar_ok = false;
+        if (scalar_ok) {
+          dominant = true;
+          for (size_t i = 0; i < nb && dominant; ++i) {
+            if (i == top || ev[i].range.hi() < maxlo) continue;
+            const Poly& pt = grids[top][k].terms[0].entries[0].p;
+            const Poly& pi = grids[i][k].terms[0].entries[0].p;
+            Poly d;
+            d.c.assign(std::max(pt.c.size(), pi.c.size()), 0.0);
+            for (size_t j = 0; j < pt.c.size(); ++j) d.c[j] += ev[top].sign * pt.c[j];
+            for (size_t j = 0; j < pi.c.size(); ++j) d.c[j] -= ev[i].sign * pi.c[j];
+            d.rad = roundingRad(d.c);
+            const RangeData dr = makeRangeData(d);
+            const Interval dd = polyRange(dr, a, b, derivativeRange(dr, a, b));
+            if (!(dd.lo() > up(grids[top][k].rho + grids[i][k].rho))) {
+              dominant = false;
+              auto dv = [&](double x) {
+                double v = d.c.back();
+                for (int j = d.degree() - 1; j >= 0; --j) v = v * x + d.c[j];
+                return v;
+              };
+              double lo = a, hi = b, flo = dv(a), fhi = dv(b);
+              if ((flo < 0.0) != (fhi < 0.0)) {
+                for (int it = 0; it < 60 && hi - lo > 1e-15 * (b - a); ++it) {
+                  const double mm = 0.5 * (lo + hi), fm = dv(mm);
+                  if ((fm < 0.0) == (flo < 0.0)) { lo = mm; flo = fm; } else { hi = mm; }
+                }
+                cell.split = 0.5 * (lo + hi);
+              }
+            }
+          }
+          if (dominant) { best = top; maxlo = std::max(maxlo, 1e-300); }
+        }
+      }
       if (dominant && maxlo > 0.0) {
         I = ev[best].integral;
         cell.split = ev[best].split;
@@ -686,7 +762,7 @@ AhatResult ahatNorm(const StateSpace& G_in, const AhatOptions& opt) {
     ++K;
     tail = 0.0;
     for (const Propagator& p : props) tail = up(tail + p.tailBound());
-    if (tail <= 1e-3 * opt.rel_gap * sumlo || tail == 0.0) break;
+    if (tail <= 0.05 * opt.rel_gap * sumlo || tail == 0.0) break;  // the tail takes <= 5% of the gap
     if (K >= kMaxGridSteps)
       throw NumericalError("A-hat norm: the impulse response did not decay within the grid budget");
   }
@@ -696,7 +772,7 @@ AhatResult ahatNorm(const StateSpace& G_in, const AhatOptions& opt) {
   auto gapOK = [&]() {
     const double upper = sumhi + tail + res.feedthrough_upper;
     const double lower = sumlo + res.feedthrough_lower;
-    return upper - lower <= 0.5 * opt.rel_gap * upper;
+    return upper - lower <= 0.8 * opt.rel_gap * upper;  // margin for the final rigorous sums
   };
   long cells = static_cast<long>(heap.size());
   while (!heap.empty() && !gapOK() && cells < opt.max_cells) {

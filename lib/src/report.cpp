@@ -138,6 +138,9 @@ std::string synthesisTable(const SynthesisReport& r) {
     os << "H0_max = " << formatValue(h.value) << " m/N (binding: (" << r.synthesis.binding << "))\n  " << r.synthesis.note << "\n";
   else
     os << "H0_max: " << h0Status(h.status) << " - " << h.reason << "\n";
+  bool given = false;
+  for (const auto& kv : r.quantities) given = given || kv.second.source == "given";
+  if (given) os << "Note: bounds given in the problem file are used as they are; a guarantee is only as good as they are.\n";
   if (r.lti.mode == LtiMode::Paper) os << "Note: analysis.lti = paper uses section VII's analytic LTI values; verdicts are not certificates.\n";
   return os.str();
 }

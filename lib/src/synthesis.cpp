@@ -26,8 +26,8 @@ SynthesisResult synthesizeH0(const std::vector<CriterionResult>& criteria) {
     s.H0_max.reason = "neither (36) nor (43) limits H0";
     return s;
   }
-  s.note = "H0 < H0_max is guaranteed by (" + s.binding +
-           ") with the certified upper bounds; the true suprema could allow a larger H0";
+  s.note = "every H0 < H0_max satisfies (" + s.binding +
+           ") with the upper end of every bracket; tighter bounds could only allow a larger H0";
   return s;
 }
 

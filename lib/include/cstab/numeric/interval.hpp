@@ -93,13 +93,19 @@ inline Interval operator-(const Interval& x, const Interval& y) {
   if (y.lo() == 0.0 && y.hi() == 0.0) return x;
   return Interval::raw(rnd::down(x.lo() - y.hi()), rnd::up(x.hi() - y.lo()));
 }
-inline Interval operator*(const Interval& x, const Interval& y) {
+__attribute__((always_inline)) inline Interval operator*(const Interval& x, const Interval& y) {
   const double a = x.lo(), b = x.hi(), c = y.lo(), d = y.hi();
   if ((a == 0.0 && b == 0.0) || (c == 0.0 && d == 0.0)) return Interval::raw(0.0, 0.0);  // exact
   if (a == b && c == d) {  // point operands are common (data): keep them cheap
     const double p = a * c;
     if (p == 0.0 && (a == 0.0 || c == 0.0)) return Interval::raw(0.0, 0.0);
     return Interval::raw(rnd::down(p), rnd::up(p));
+  }
+  if (a == b && a != 0.0 && std::isfinite(c) && std::isfinite(d)) {  // point times interval
+    return a > 0.0 ? Interval::raw(rnd::down(a * c), rnd::up(a * d)) : Interval::raw(rnd::down(a * d), rnd::up(a * c));
+  }
+  if (c == d && c != 0.0 && std::isfinite(a) && std::isfinite(b)) {
+    return c > 0.0 ? Interval::raw(rnd::down(a * c), rnd::up(b * c)) : Interval::raw(rnd::down(b * c), rnd::up(a * c));
   }
   // 0 * anything is exactly 0 (avoids 0 * inf = NaN when a bound overflowed)
   auto m = [](double u, double v) { return (u == 0.0 || v == 0.0) ? 0.0 : u * v; };
