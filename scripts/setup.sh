@@ -13,7 +13,9 @@ PACKAGES=(
   catch2                   # tests (Catch2 v2, Catch2::Catch2WithMain)
   libbenchmark-dev         # bench/
   libnlopt-cxx-dev coinor-libipopt-dev libcgal-dev libboost-dev libtbb-dev
-  liburdfdom-dev gnuplot-nox
+  liburdfdom-dev libtinyxml-dev   # URDF (TinyXML for line numbers of XML errors)
+  liborocos-kdl-dev libmpfr-dev   # test oracles: an independent dynamics library, high precision
+  gnuplot-nox
 )
 
 missing=()

@@ -16,6 +16,12 @@ cstab_test(test_pd_loop test_pd_loop.cpp)
 cstab_test(test_criteria test_criteria.cpp)
 cstab_test(test_problem test_problem.cpp)
 
+find_package(orocos_kdl REQUIRED)
+find_package(urdfdom REQUIRED)
+cstab_test(test_model test_model.cpp)
+target_link_libraries(test_model PRIVATE cstab::model ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
+target_include_directories(test_model PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+
 # The command-line contract: exit codes and messages of cstab-synth.
 add_test(NAME cli.cstab_synth
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cstab_synth.sh $<TARGET_FILE:cstab-synth> ${PROJECT_SOURCE_DIR})

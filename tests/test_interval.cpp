@@ -84,3 +84,32 @@ TEST_CASE("exact zero stays exact and the degenerate cases", "[interval]") {
   REQUIRE(pow_int(Interval(-2.0, 1.0), 2).lo() >= 0.0);
   REQUIRE(pow_int(Interval(-2.0, 1.0), 2).hi() >= 4.0);
 }
+
+TEST_CASE("sin and cos enclose the long-double values at random points", "[interval][trig]") {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> c(-20.0, 20.0), w(0.0, 4.0), u(0.0, 1.0);
+  for (int i = 0; i < 40000; ++i) {
+    const double a = c(rng);
+    const double width = i % 4 == 0 ? 0.0 : w(rng) * std::pow(10.0, -static_cast<int>(u(rng) * 12));
+    const Interval x(a, a + width);
+    const Interval s = sin(x), co = cos(x);
+    for (int j = 0; j < 4; ++j) {
+      const double t = x.lo() + u(rng) * (x.hi() - x.lo());
+      REQUIRE(encloses(s, sinl((long double)t)));
+      REQUIRE(encloses(co, cosl((long double)t)));
+    }
+    REQUIRE(encloses(s, sinl((long double)x.lo())));
+    REQUIRE(encloses(co, cosl((long double)x.hi())));
+    REQUIRE(s.lo() >= -1.0);
+    REQUIRE(co.hi() <= 1.0);
+  }
+}
+
+TEST_CASE("sin and cos get the exact extrema inside the range", "[interval][trig]") {
+  CHECK(sin(Interval(1.5, 1.6)).hi() == 1.0);             // pi/2
+  CHECK(cos(Interval(3.1, 3.2)).lo() == -1.0);            // pi
+  CHECK(cos(Interval(-0.1, 0.1)).hi() == 1.0);
+  CHECK(sin(Interval(-1.6, -1.5)).lo() == -1.0);
+  CHECK(sin(Interval(0.1, 0.2)).hi() < 0.2);              // no extremum: tight
+  CHECK(cos(Interval(0.0, 7.0)).lo() == -1.0);
+}

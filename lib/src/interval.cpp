@@ -73,6 +73,56 @@ Interval pow_int(const Interval& x, int k) {
   return r;
 }
 
+namespace {
+// pi lies in [kPiLo, kPiHi]: fl(pi) = 3.141592653589793115997963... < pi.
+constexpr double kPiLo = 3.141592653589793115997963468544185161590576171875;
+const double kPiHi = rnd::up(kPiLo);
+
+double widenUp(double v) {
+  for (int i = 0; i < kLibmUlps; ++i) v = up(v);
+  return std::min(v, 1.0);
+}
+double widenDown(double v) {
+  for (int i = 0; i < kLibmUlps; ++i) v = down(v);
+  return std::max(v, -1.0);
+}
+// Might [lo, hi] contain a point of the form offset + k pi with k of parity `parity`
+// (0: even, 1: odd)? Conservative: true whenever an enclosure of such a point meets [lo, hi].
+bool mayContain(double lo, double hi, double offset_halfpis, int parity) {
+  const Interval pi(kPiLo, kPiHi);
+  const Interval off = Interval(offset_halfpis) * pi / Interval(2.0);
+  const Interval klo = (Interval(lo) - off) / pi, khi = (Interval(hi) - off) / pi;
+  const double k0 = std::floor(klo.lo()) - 1, k1 = std::ceil(khi.hi()) + 1;
+  for (double k = k0; k <= k1; k += 1.0) {
+    if (static_cast<long long>(std::fabs(k)) % 2 != parity) continue;
+    const Interval x = off + Interval(k) * pi;
+    if (x.hi() >= lo && x.lo() <= hi) return true;
+  }
+  return false;
+}
+}  // namespace
+
+Interval cos(const Interval& x) {
+  const double a = x.lo(), b = x.hi();
+  if (!(std::fabs(a) < 1e8 && std::fabs(b) < 1e8) || b - a >= 6.0) return Interval(-1.0, 1.0);
+  const double ca = std::cos(a), cb = std::cos(b);
+  double lo = widenDown(std::min(ca, cb)), hi = widenUp(std::max(ca, cb));
+  if (mayContain(a, b, 0.0, 0)) hi = 1.0;   // 2k pi
+  if (mayContain(a, b, 0.0, 1)) lo = -1.0;  // (2k+1) pi
+  return Interval::raw(lo, hi);
+}
+
+Interval sin(const Interval& x) {
+  const double a = x.lo(), b = x.hi();
+  if (!(std::fabs(a) < 1e8 && std::fabs(b) < 1e8) || b - a >= 6.0) return Interval(-1.0, 1.0);
+  if (a == 0.0 && b == 0.0) return Interval(0.0);
+  const double sa = std::sin(a), sb = std::sin(b);
+  double lo = widenDown(std::min(sa, sb)), hi = widenUp(std::max(sa, sb));
+  if (mayContain(a, b, 1.0, 0)) hi = 1.0;   // pi/2 + 2k pi
+  if (mayContain(a, b, 1.0, 1)) lo = -1.0;  // pi/2 + (2k+1) pi
+  return Interval::raw(lo, hi);
+}
+
 Interval& Interval::operator/=(const Interval& y) { return *this = *this / y; }
 
 std::ostream& operator<<(std::ostream& os, const Interval& x) {

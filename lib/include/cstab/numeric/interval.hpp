@@ -122,6 +122,12 @@ Interval sqrt_nonneg(const Interval& x);  // for quantities known to be >= 0: cl
 Interval abs(const Interval& x);
 Interval hull(const Interval& x, const Interval& y);
 Interval pow_int(const Interval& x, int k);  // k >= 0
+// sin and cos: endpoint values from the C library widened by kLibmUlps ulps (glibc documents
+// at most 1 ulp for sin and cos on x86_64; we take 4), clipped to [-1, 1]; a range that may
+// contain an extremum (pi/2 + k pi, tested with an enclosure of pi) gets the exact +-1.
+Interval sin(const Interval& x);
+Interval cos(const Interval& x);
+constexpr int kLibmUlps = 4;
 std::ostream& operator<<(std::ostream& os, const Interval& x);
 
 inline Interval& Interval::operator+=(const Interval& y) { return *this = *this + y; }

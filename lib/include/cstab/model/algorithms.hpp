@@ -1,0 +1,241 @@
+// Kinematics and dynamics of a chain, written once, generic in the scalar: the same code
+// runs on double (search), on cstab::Interval (certification: every operation is an
+// enclosure, so the results enclose the exact values over a joint box) and on automatic-
+// differentiation scalars (gradients). Spatial quantities are 6-vectors [w; v] expressed in
+// the base frame at the base origin (Featherstone's notation in a fixed frame).
+//
+// There is no data-dependent branch on the scalar anywhere below, so an interval run never
+// has to choose a branch.
+#pragma once
+
+#include "cstab/model/robot.hpp"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <vector>
+
+namespace cstab {
+
+template <class S> using Vec3 = Eigen::Matrix<S, 3, 1>;
+template <class S> using Mat3 = Eigen::Matrix<S, 3, 3>;
+template <class S> using Vec6 = Eigen::Matrix<S, 6, 1>;
+template <class S> using Mat6 = Eigen::Matrix<S, 6, 6>;
+template <class S> using VecX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+template <class S> using MatX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+
+namespace detail {
+template <class S> Vec3<S> cross(const Vec3<S>& a, const Vec3<S>& b) {
+  Vec3<S> r;
+  r(0) = a(1) * b(2) - a(2) * b(1);
+  r(1) = a(2) * b(0) - a(0) * b(2);
+  r(2) = a(0) * b(1) - a(1) * b(0);
+  return r;
+}
+template <class S> Mat3<S> skew(const Vec3<S>& a) {
+  Mat3<S> K;
+  K << S(0.0), -a(2), a(1), a(2), S(0.0), -a(0), -a(1), a(0), S(0.0);
+  return K;
+}
+template <class S> Mat3<S> mul(const Mat3<S>& A, const Mat3<S>& B) {
+  Mat3<S> R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = A(i, 0) * B(0, j) + A(i, 1) * B(1, j) + A(i, 2) * B(2, j);
+  return R;
+}
+template <class S> Vec3<S> mul(const Mat3<S>& A, const Vec3<S>& b) {
+  Vec3<S> r;
+  for (int i = 0; i < 3; ++i) r(i) = A(i, 0) * b(0) + A(i, 1) * b(1) + A(i, 2) * b(2);
+  return r;
+}
+template <class S> Mat3<S> cast3(const Eigen::Matrix3d& M) {
+  Mat3<S> R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = S(M(i, j));
+  return R;
+}
+template <class S> Vec3<S> cast3(const Eigen::Vector3d& v) { return Vec3<S>(S(v(0)), S(v(1)), S(v(2))); }
+// Rotation by angle q about the unit axis a: I + sin q [a]x + (1 - cos q) [a]x^2 (Rodrigues).
+template <class S> Mat3<S> axisRotation(const Eigen::Vector3d& a, const S& q) {
+  using std::cos;
+  using std::sin;
+  const S s = sin(q), c1 = S(1.0) - cos(q);
+  Eigen::Matrix3d K, K2;
+  K << 0.0, -a(2), a(1), a(2), 0.0, -a(0), -a(1), a(0), 0.0;
+  K2 = K * K;
+  Mat3<S> R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = S(i == j ? 1.0 : 0.0) + s * S(K(i, j)) + c1 * S(K2(i, j));
+  return R;
+}
+}  // namespace detail
+
+// Frames of every moving body and of the tip, in the base frame.
+template <class S> struct ChainFrames {
+  std::vector<Mat3<S>> R;   //!< body i orientation
+  std::vector<Vec3<S>> p;   //!< body i origin (on joint i's axis)
+  std::vector<Vec3<S>> z;   //!< joint i axis, base frame
+  Mat3<S> R_tip;
+  Vec3<S> p_tip;
+};
+
+template <class S> ChainFrames<S> forwardKinematics(const RobotModel& m, const VecX<S>& q) {
+  ChainFrames<S> f;
+  Mat3<S> R = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
+  Vec3<S> p = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+  for (int i = 0; i < m.dof(); ++i) {
+    const ChainJoint& j = m.joints[i];
+    const Mat3<S> Rj = detail::mul(R, detail::cast3<S>(j.R_origin));
+    const Vec3<S> pj = p + detail::mul(R, detail::cast3<S>(j.p_origin));
+    const Vec3<S> z = detail::mul(Rj, detail::cast3<S>(j.axis));
+    if (j.kind == JointKind::Revolute) {
+      R = detail::mul(Rj, detail::axisRotation<S>(j.axis, q(i)));
+      p = pj;
+    } else {
+      R = Rj;
+      p = pj + z * q(i);
+    }
+    f.R.push_back(R);
+    f.p.push_back(p);
+    f.z.push_back(z);
+  }
+  f.R_tip = detail::mul(R, detail::cast3<S>(m.R_tip));
+  f.p_tip = p + detail::mul(R, detail::cast3<S>(m.p_tip));
+  return f;
+}
+
+// Motion subspace of joint i at the base origin: [z; p x z] (revolute) or [0; z] (prismatic).
+template <class S> Vec6<S> motionSubspace(const RobotModel& m, const ChainFrames<S>& f, int i) {
+  Vec6<S> s;
+  if (m.joints[i].kind == JointKind::Revolute) {
+    s.template head<3>() = f.z[i];
+    s.template tail<3>() = detail::cross(f.p[i], f.z[i]);
+  } else {
+    s.template head<3>() = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+    s.template tail<3>() = f.z[i];
+  }
+  return s;
+}
+
+// Geometric Jacobian of the tip, all six rows [v; w] in the base frame (6 x n).
+template <class S> MatX<S> geometricJacobian(const RobotModel& m, const ChainFrames<S>& f) {
+  const int n = m.dof();
+  MatX<S> J(6, n);
+  for (int i = 0; i < n; ++i) {
+    Vec3<S> v, w;
+    if (m.joints[i].kind == JointKind::Revolute) {
+      v = detail::cross(f.z[i], Vec3<S>(f.p_tip - f.p[i]));
+      w = f.z[i];
+    } else {
+      v = f.z[i];
+      w = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+    }
+    for (int r = 0; r < 3; ++r) {
+      J(r, i) = v(r);
+      J(3 + r, i) = w(r);
+    }
+  }
+  return J;
+}
+
+// The task Jacobian: the rows of the geometric Jacobian selected by task_space (n x n).
+template <class S> MatX<S> taskJacobian(const RobotModel& m, const ChainFrames<S>& f) {
+  const MatX<S> J = geometricJacobian(m, f);
+  MatX<S> Jt(m.task_rows.size(), m.dof());
+  for (size_t r = 0; r < m.task_rows.size(); ++r) Jt.row(r) = J.row(m.task_rows[r]);
+  return Jt;
+}
+
+// Spatial inertia of body i at the base origin, base-frame axes ([w; v] ordering):
+//   [[I_c - m [c]x^2, m [c]x], [-m [c]x, m 1]],  c the COM in the base frame.
+template <class S> Mat6<S> spatialInertia(const RigidInertia& b, const Mat3<S>& R, const Vec3<S>& p) {
+  const Vec3<S> c = p + detail::mul(R, detail::cast3<S>(b.com));
+  const Mat3<S> Ic = detail::mul(detail::mul(R, detail::cast3<S>(b.inertia)), Mat3<S>(R.transpose()));
+  const Mat3<S> C = detail::skew(c);
+  const S mass(b.mass);
+  Mat6<S> I;
+  I.template topLeftCorner<3, 3>() = Ic - detail::mul(C, C) * mass;
+  I.template topRightCorner<3, 3>() = C * mass;
+  I.template bottomLeftCorner<3, 3>() = -(C * mass);
+  I.template bottomRightCorner<3, 3>() = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity())) * mass;
+  return I;
+}
+
+// Joint-space inertia matrix M(q), composite rigid body algorithm:
+// M_ij = S_i^T I^c_max(i,j) S_j with I^c_k the composite inertia of bodies k..n.
+template <class S> MatX<S> massMatrix(const RobotModel& m, const ChainFrames<S>& f) {
+  const int n = m.dof();
+  std::vector<Vec6<S>> Sv(n);
+  std::vector<Mat6<S>> Ic(n);
+  for (int i = 0; i < n; ++i) Sv[i] = motionSubspace(m, f, i);
+  for (int i = n - 1; i >= 0; --i) {
+    Ic[i] = spatialInertia(m.joints[i].body, f.R[i], f.p[i]);
+    if (i + 1 < n) Ic[i] = Ic[i] + Ic[i + 1];
+  }
+  MatX<S> M(n, n);
+  for (int j = 0; j < n; ++j) {
+    const Vec6<S> F = Ic[j] * Sv[j];
+    for (int i = 0; i <= j; ++i) {
+      S v = Sv[i](0) * F(0);
+      for (int r = 1; r < 6; ++r) v = v + Sv[i](r) * F(r);
+      M(i, j) = v;
+      M(j, i) = v;
+    }
+  }
+  return M;
+}
+
+// C(q, qdot): Coriolis, centrifugal and gravity torques, the recursive Newton-Euler algorithm
+// at zero joint acceleration (so that M qddot + C = tau, (1)).
+template <class S>
+VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& qd, const Eigen::Vector3d& gravity) {
+  const int n = m.dof();
+  auto crm = [](const Vec6<S>& V, const Vec6<S>& X) {  // V x X (motion)
+    const Vec3<S> w = V.template head<3>(), v = V.template tail<3>();
+    const Vec3<S> a = X.template head<3>(), b = X.template tail<3>();
+    Vec6<S> r;
+    r.template head<3>() = detail::cross(w, a);
+    r.template tail<3>() = detail::cross(v, a) + detail::cross(w, b);
+    return r;
+  };
+  auto crf = [](const Vec6<S>& V, const Vec6<S>& F) {  // V x* F (force)
+    const Vec3<S> w = V.template head<3>(), v = V.template tail<3>();
+    const Vec3<S> a = F.template head<3>(), b = F.template tail<3>();
+    Vec6<S> r;
+    r.template head<3>() = detail::cross(w, a) + detail::cross(v, b);
+    r.template tail<3>() = detail::cross(w, b);
+    return r;
+  };
+  std::vector<Vec6<S>> Sv(n), Fv(n);
+  Vec6<S> V, A;
+  for (int r = 0; r < 6; ++r) V(r) = S(0.0);
+  A = V;
+  for (int r = 0; r < 3; ++r) A(3 + r) = S(-gravity(r));  // the base accelerates against gravity
+  for (int i = 0; i < n; ++i) {
+    Sv[i] = motionSubspace(m, f, i);
+    V = V + Sv[i] * qd(i);
+    A = A + crm(V, Vec6<S>(Sv[i] * qd(i)));
+    const Mat6<S> I = spatialInertia(m.joints[i].body, f.R[i], f.p[i]);
+    Fv[i] = I * A + crf(V, Vec6<S>(I * V));
+  }
+  VecX<S> tau(n);
+  Vec6<S> Fc = Fv[n - 1];
+  for (int i = n - 1; i >= 0; --i) {
+    if (i < n - 1) Fc = Fc + Fv[i];
+    S t = Sv[i](0) * Fc(0);
+    for (int r = 1; r < 6; ++r) t = t + Sv[i](r) * Fc(r);
+    tau(i) = t;
+  }
+  return tau;
+}
+
+// Task coordinates of the tip: position components for x, y, z; for rx, ry, rz the
+// components of the tip's rotation vector are not defined globally, so cstab reports the
+// rows of the rotation-matrix-based angles (roll, pitch, yaw) in double only.
+template <class S> VecX<S> taskPosition(const RobotModel& m, const ChainFrames<S>& f) {
+  VecX<S> x(m.task_rows.size());
+  for (size_t r = 0; r < m.task_rows.size(); ++r) x(r) = m.task_rows[r] < 3 ? f.p_tip(m.task_rows[r]) : S(0.0);
+  return x;
+}
+
+}  // namespace cstab

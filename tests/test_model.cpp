@@ -1,0 +1,256 @@
+// Kinematics and dynamics against independent implementations: closed forms for the planar
+// 2R arm, orocos KDL (built here straight from urdfdom, with every fixed segment, not from
+// cstab's chain), finite differences of FK, and M as a sum over links.
+#include "cstab/errors.hpp"
+#include "cstab/model/algorithms.hpp"
+#include "cstab/model/robot.hpp"
+#include "cstab/numeric/interval.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <unsupported/Eigen/AutoDiff>
+#include <urdf_parser/urdf_parser.h>
+
+#include <random>
+
+using namespace cstab;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+struct RobotCase {
+  std::string urdf, base, tip;
+  std::vector<std::string> task;
+};
+const std::vector<RobotCase> kRobots = {
+    {"data/robots/planar2r.urdf", "base_link", "tool", {"x", "y"}},
+    {"data/robots/elbow3.urdf", "base_link", "tool", {"x", "y", "z"}},
+};
+
+RobotModel load(const RobotCase& c) {
+  RobotModel m = loadUrdfChain(c.urdf, c.base, c.tip);
+  m.task_rows = taskRows(c.task, m.dof(), c.urdf);
+  return m;
+}
+
+KDL::Frame kdlFrame(const urdf::Pose& p) {
+  return KDL::Frame(KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
+                    KDL::Vector(p.position.x, p.position.y, p.position.z));
+}
+
+// A KDL chain from urdfdom directly (as kdl_parser does): one segment per URDF joint.
+KDL::Chain kdlChain(const RobotCase& c) {
+  const auto model = urdf::parseURDFFile(c.urdf);
+  std::vector<urdf::LinkConstSharedPtr> links;
+  for (urdf::LinkConstSharedPtr l = model->getLink(c.tip); l->name != c.base; l = model->getLink(l->parent_joint->parent_link_name))
+    links.push_back(l);
+  std::reverse(links.begin(), links.end());
+  KDL::Chain chain;
+  for (const auto& l : links) {
+    const auto& j = l->parent_joint;
+    const KDL::Frame origin = kdlFrame(j->parent_to_joint_origin_transform);
+    KDL::Joint kj(j->name, KDL::Joint::None);
+    if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
+      kj = KDL::Joint(j->name, origin.p, origin.M * KDL::Vector(j->axis.x, j->axis.y, j->axis.z), KDL::Joint::RotAxis);
+    KDL::RigidBodyInertia I = KDL::RigidBodyInertia::Zero();
+    if (l->inertial) {
+      // COM at io.p in the link frame; the COM inertia is given in the inertial frame:
+      // rotate it into the link frame, R Ic R^T
+      const KDL::Frame io = kdlFrame(l->inertial->origin);
+      const auto& in = *l->inertial;
+      Eigen::Matrix3d Rm, Im;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) Rm(a, b) = io.M(a, b);
+      Im << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      const Eigen::Matrix3d Il = Rm * Im * Rm.transpose();
+      I = KDL::RigidBodyInertia(in.mass, io.p,
+                                KDL::RotationalInertia(Il(0, 0), Il(1, 1), Il(2, 2), Il(0, 1), Il(0, 2), Il(1, 2)));
+    }
+    chain.addSegment(KDL::Segment(l->name, kj, origin, I));
+  }
+  return chain;
+}
+
+VectorXd randomQ(std::mt19937& rng, int n, double spread = 3.0) {
+  std::uniform_real_distribution<double> u(-spread, spread);
+  VectorXd q(n);
+  for (int i = 0; i < n; ++i) q(i) = u(rng);
+  return q;
+}
+
+double relErr(const MatrixXd& a, const MatrixXd& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
+
+}  // namespace
+
+TEST_CASE("planar 2R: FK, Jacobian, M and C against the closed forms", "[model][closed-form]") {
+  const RobotModel m = load(kRobots[0]);
+  REQUIRE(m.dof() == 2);
+  const double l1 = 0.5, l2 = 0.4, m1 = 2.0, m2 = 1.5, c1 = 0.25, c2 = 0.2;
+  const double I1 = m1 * l1 * l1 / 12, I2 = m2 * l2 * l2 / 12;
+  std::mt19937 rng(3);
+  for (int t = 0; t < 200; ++t) {
+    const VectorXd q = randomQ(rng, 2), qd = randomQ(rng, 2, 2.0);
+    const auto f = forwardKinematics<double>(m, q);
+    const double s1 = std::sin(q(0)), k1 = std::cos(q(0)), s12 = std::sin(q(0) + q(1)), k12 = std::cos(q(0) + q(1));
+    CHECK(f.p_tip(0) == Approx(l1 * k1 + l2 * k12).margin(1e-14));
+    CHECK(f.p_tip(1) == Approx(l1 * s1 + l2 * s12).margin(1e-14));
+    const MatrixXd J = taskJacobian(m, f);
+    MatrixXd Jc(2, 2);
+    Jc << -l1 * s1 - l2 * s12, -l2 * s12, l1 * k1 + l2 * k12, l2 * k12;
+    CHECK(relErr(J, Jc) < 1e-14);
+    const MatrixXd M = massMatrix(m, f);
+    const double k2 = std::cos(q(1)), s2 = std::sin(q(1));
+    MatrixXd Mc(2, 2);
+    Mc(0, 0) = I1 + I2 + m1 * c1 * c1 + m2 * (l1 * l1 + c2 * c2 + 2 * l1 * c2 * k2);
+    Mc(0, 1) = Mc(1, 0) = I2 + m2 * (c2 * c2 + l1 * c2 * k2);
+    Mc(1, 1) = I2 + m2 * c2 * c2;
+    CHECK(relErr(M, Mc) < 1e-13);
+    const VectorXd C = biasForces(m, f, qd, m.gravity);  // gravity along -z: no torque about z
+    const double h = m2 * l1 * c2 * s2;
+    VectorXd Cc(2);
+    Cc << -h * (2 * qd(0) * qd(1) + qd(1) * qd(1)), h * qd(0) * qd(0);
+    CHECK(relErr(C, Cc) < 1e-13);
+  }
+}
+
+TEST_CASE("every bundled robot agrees with KDL", "[model][kdl]") {
+  for (const RobotCase& rc : kRobots) {
+    const RobotModel m = load(rc);
+    const KDL::Chain chain = kdlChain(rc);
+    REQUIRE(static_cast<int>(chain.getNrOfJoints()) == m.dof());
+    KDL::ChainFkSolverPos_recursive fk(chain);
+    KDL::ChainJntToJacSolver jac(chain);
+    KDL::ChainDynParam dyn(chain, KDL::Vector(m.gravity(0), m.gravity(1), m.gravity(2)));
+    std::mt19937 rng(5);
+    for (int t = 0; t < 100; ++t) {
+      const int n = m.dof();
+      const VectorXd q = randomQ(rng, n), qd = randomQ(rng, n, 2.0);
+      KDL::JntArray kq(n), kqd(n), kc(n), kg(n);
+      for (int i = 0; i < n; ++i) {
+        kq(i) = q(i);
+        kqd(i) = qd(i);
+      }
+      KDL::Frame F;
+      KDL::Jacobian KJ(n);
+      KDL::JntSpaceInertiaMatrix KM(n);
+      REQUIRE(fk.JntToCart(kq, F) >= 0);
+      REQUIRE(jac.JntToJac(kq, KJ) >= 0);
+      REQUIRE(dyn.JntToMass(kq, KM) >= 0);
+      REQUIRE(dyn.JntToCoriolis(kq, kqd, kc) >= 0);
+      REQUIRE(dyn.JntToGravity(kq, kg) >= 0);
+      const auto f = forwardKinematics<double>(m, q);
+      INFO(rc.urdf << " trial " << t);
+      CHECK((f.p_tip - Eigen::Vector3d(F.p.x(), F.p.y(), F.p.z())).norm() < 1e-12);
+      const MatrixXd J = geometricJacobian(m, f);
+      CHECK(relErr(J, KJ.data) < 1e-10);
+      CHECK(relErr(massMatrix(m, f), KM.data) < 1e-10);
+      const VectorXd C = biasForces(m, f, qd, m.gravity);
+      CHECK(relErr(C, kc.data + kg.data) < 1e-10);
+    }
+  }
+}
+
+TEST_CASE("Jacobian against finite differences, M against the sum over links", "[model]") {
+  for (const RobotCase& rc : kRobots) {
+    const RobotModel m = load(rc);
+    const int n = m.dof();
+    std::mt19937 rng(8);
+    for (int t = 0; t < 50; ++t) {
+      const VectorXd q = randomQ(rng, n);
+      const auto f = forwardKinematics<double>(m, q);
+      const MatrixXd J = geometricJacobian(m, f);
+      const double h = 1e-6;
+      for (int i = 0; i < n; ++i) {
+        VectorXd qp = q, qm = q;
+        qp(i) += h;
+        qm(i) -= h;
+        const Eigen::Vector3d d =
+            (forwardKinematics<double>(m, qp).p_tip - forwardKinematics<double>(m, qm).p_tip) / (2 * h);
+        CHECK((d - J.col(i).head<3>()).norm() < 1e-8);
+      }
+      // M = sum_k m_k Jv_k^T Jv_k + Jw_k^T R_k I_k R_k^T Jw_k, Jacobians at each COM
+      MatrixXd Ms = MatrixXd::Zero(n, n);
+      for (int k = 0; k < n; ++k) {
+        const RigidInertia& b = m.joints[k].body;
+        const Eigen::Vector3d c = f.p[k] + f.R[k] * b.com;
+        MatrixXd Jv = MatrixXd::Zero(3, n), Jw = MatrixXd::Zero(3, n);
+        for (int i = 0; i <= k; ++i) {
+          Jv.col(i) = f.z[i].cross(c - f.p[i]);
+          Jw.col(i) = f.z[i];
+        }
+        Ms += b.mass * Jv.transpose() * Jv + Jw.transpose() * f.R[k] * b.inertia * f.R[k].transpose() * Jw;
+      }
+      CHECK(relErr(massMatrix(m, f), Ms) < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("interval enclosures of M, J and C contain the values at random points of each box", "[model][interval]") {
+  for (const RobotCase& rc : kRobots) {
+    const RobotModel m = load(rc);
+    const int n = m.dof();
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int box = 0; box < 20; ++box) {
+      const VectorXd c = randomQ(rng, n), cd = randomQ(rng, n, 2.0);
+      const double w = std::pow(10.0, -3.0 * u(rng));  // widths from 1e-3 to 1 rad
+      VecX<Interval> Q(n), Qd(n);
+      for (int i = 0; i < n; ++i) {
+        Q(i) = Interval(c(i) - w / 2, c(i) + w / 2);
+        Qd(i) = Interval(cd(i) - w / 2, cd(i) + w / 2);
+      }
+      const auto F = forwardKinematics<Interval>(m, Q);
+      const MatX<Interval> JI = geometricJacobian(m, F), MI = massMatrix(m, F);
+      const VecX<Interval> CI = biasForces(m, F, Qd, m.gravity);
+      for (int s = 0; s < 500; ++s) {
+        VectorXd q(n), qd(n);
+        for (int i = 0; i < n; ++i) {
+          q(i) = Q(i).lo() + u(rng) * (Q(i).hi() - Q(i).lo());
+          qd(i) = Qd(i).lo() + u(rng) * (Qd(i).hi() - Qd(i).lo());
+        }
+        const auto f = forwardKinematics<double>(m, q);
+        const MatrixXd J = geometricJacobian(m, f), M = massMatrix(m, f);
+        const VectorXd C = biasForces(m, f, qd, m.gravity);
+        for (int r = 0; r < 6; ++r)
+          for (int k = 0; k < n; ++k) REQUIRE(JI(r, k).contains(J(r, k)));
+        for (int r = 0; r < n; ++r) {
+          REQUIRE(CI(r).contains(C(r)));
+          for (int k = 0; k < n; ++k) REQUIRE(MI(r, k).contains(M(r, k)));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("the same code runs on automatic-differentiation scalars", "[model][autodiff]") {
+  using AD = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+  const RobotModel m = load(kRobots[1]);
+  const int n = m.dof();
+  VectorXd q(n);
+  q << 0.3, -0.7, 1.1;
+  VecX<AD> qa(n);
+  for (int i = 0; i < n; ++i) qa(i) = AD(q(i), n, i);
+  const auto fa = forwardKinematics<AD>(m, qa);
+  const MatrixXd J = geometricJacobian(m, forwardKinematics<double>(m, q));
+  for (int r = 0; r < 3; ++r)
+    for (int i = 0; i < n; ++i) CHECK(fa.p_tip(r).derivatives()(i) == Approx(J(r, i)).margin(1e-13));
+}
+
+TEST_CASE("URDF errors name the file", "[model][bad]") {
+  CHECK_THROWS_AS(loadUrdfChain("data/robots/none.urdf", "base_link", "tool"), InputError);
+  try {
+    loadUrdfChain("data/robots/planar2r.urdf", "base_link", "hand");
+    FAIL("no exception");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("'hand'") != std::string::npos);
+    CHECK(std::string(e.what()).find("planar2r.urdf") != std::string::npos);
+  }
+  CHECK_THROWS_AS(loadUrdfChain("data/robots/planar2r.urdf", "tool", "base_link"), InputError);
+  CHECK_THROWS_AS(taskRows({"x", "y", "z"}, 2, "p.yaml"), InputError);
+}
