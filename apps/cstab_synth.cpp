@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
                        ": this version of cstab-synth needs the robot quantities under bounds: (or --bounds REPORT.json); "
                        "certifying them from the URDF is not implemented yet");
     applyQuantityDefaults(p, r.quantities);
+    if (!p.has_controller) throw InputError(problem_path + ": no controller: section; expected controller: {Kp: 100, Kv: 10}");
+    if (!p.has_environment)
+      throw InputError(problem_path + ": no environment: section; expected environment: {model: spring, stiffness: rigid}");
     if (!p.compliance)
       throw InputError(problem_path + ": no compliance: section; expected compliance: {omega: 20, directions: [y]} (H0 optional)");
     AhatOptions opt;

@@ -26,3 +26,11 @@ add_library(cstab::model ALIAS cstab_model)
 target_include_directories(cstab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(cstab_model PUBLIC cstab_core PRIVATE ${urdfdom_LIBRARIES} ${CSTAB_TINYXML_LIB})
 target_compile_options(cstab_model PRIVATE -Wall -Wextra -ffp-contract=off)
+
+# cstab_domain: the workspace as a CGAL polygon. The only target that sees CGAL (which adds
+# -frounding-math to every file of the target that links it).
+find_package(CGAL REQUIRED)
+add_library(cstab_domain src/workspace.cpp)
+add_library(cstab::domain ALIAS cstab_domain)
+target_link_libraries(cstab_domain PUBLIC cstab_model PRIVATE CGAL::CGAL)
+target_compile_options(cstab_domain PRIVATE -Wall -Wextra -ffp-contract=off)

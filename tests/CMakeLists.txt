@@ -22,6 +22,11 @@ cstab_test(test_model test_model.cpp)
 target_link_libraries(test_model PRIVATE cstab::model ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
 target_include_directories(test_model PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 
+cstab_test(test_domain test_domain.cpp)
+target_link_libraries(test_domain PRIVATE cstab::domain)
+
 # The command-line contract: exit codes and messages of cstab-synth.
 add_test(NAME cli.cstab_synth
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cstab_synth.sh $<TARGET_FILE:cstab-synth> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.cstab_inspect
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cstab_inspect.sh $<TARGET_FILE:cstab-inspect> ${PROJECT_SOURCE_DIR})

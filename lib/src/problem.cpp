@@ -173,19 +173,23 @@ Problem loadProblem(const std::string& path) {
     p.has_uncertainty = true;  // parsed in full by the robot-model layer
   }
 
-  // controller (required)
-  const YAML::Node ctl = c.require(root, "controller", "the problem file", "controller: {Kp: 100, Kv: 10}");
-  c.keys(ctl, "controller", {"Kp", "Kv", "sample_time"});
+  // controller: required for a file without robot: (synthesis only)
+  const YAML::Node ctl = p.robot ? root["controller"] : c.require(root, "controller", "the problem file", "controller: {Kp: 100, Kv: 10}");
   bool kp_list = false, kv_list = false;
-  const std::vector<double> kp = gainList(c, c.require(ctl, "Kp", "controller", "Kp: 100"), "controller.Kp", kp_list);
-  const std::vector<double> kv = gainList(c, c.require(ctl, "Kv", "controller", "Kv: 10"), "controller.Kv", kv_list);
-  if (const YAML::Node st = ctl["sample_time"]) p.controller.sample_time = c.positive(st, "controller.sample_time", "s");
-  if (kp_list && kv_list && kp.size() != kv.size())
-    c.fail(ctl, "controller.Kp has " + std::to_string(kp.size()) + " entries but Kv has " + std::to_string(kv.size()),
-           "lists of equal length, one entry per joint");
+  std::vector<double> kp, kv;
   int n = 0;
-  if (kp_list) n = static_cast<int>(kp.size());
-  if (kv_list) n = static_cast<int>(kv.size());
+  if (ctl) {
+    c.keys(ctl, "controller", {"Kp", "Kv", "sample_time"});
+    kp = gainList(c, c.require(ctl, "Kp", "controller", "Kp: 100"), "controller.Kp", kp_list);
+    kv = gainList(c, c.require(ctl, "Kv", "controller", "Kv: 10"), "controller.Kv", kv_list);
+    if (const YAML::Node st = ctl["sample_time"]) p.controller.sample_time = c.positive(st, "controller.sample_time", "s");
+    if (kp_list && kv_list && kp.size() != kv.size())
+      c.fail(ctl, "controller.Kp has " + std::to_string(kp.size()) + " entries but Kv has " + std::to_string(kv.size()),
+             "lists of equal length, one entry per joint");
+    if (kp_list) n = static_cast<int>(kp.size());
+    if (kv_list) n = static_cast<int>(kv.size());
+  }
+  p.has_controller = static_cast<bool>(ctl);
   if (p.robot) {
     const int nr = static_cast<int>(p.robot->task_space.size());
     if (n != 0 && n != nr)
@@ -198,11 +202,13 @@ Problem loadProblem(const std::string& path) {
            "Kp and Kv as per-joint lists (e.g. Kp: [100, 100]) or a robot: section");
   p.joints = n;
   p.controller.per_joint = kp_list || kv_list;
-  p.controller.gains.Kp.resize(n);
-  p.controller.gains.Kv.resize(n);
-  for (int i = 0; i < n; ++i) {
-    p.controller.gains.Kp(i) = kp_list ? kp[i] : kp[0];
-    p.controller.gains.Kv(i) = kv_list ? kv[i] : kv[0];
+  if (ctl) {
+    p.controller.gains.Kp.resize(n);
+    p.controller.gains.Kv.resize(n);
+    for (int i = 0; i < n; ++i) {
+      p.controller.gains.Kp(i) = kp_list ? kp[i] : kp[0];
+      p.controller.gains.Kv(i) = kv_list ? kv[i] : kv[0];
+    }
   }
   if (p.robot) p.task_space = p.robot->task_space;
   else if (n == 2) p.task_space = {"x", "y"};
@@ -240,7 +246,10 @@ Problem loadProblem(const std::string& path) {
     p.compliance = cs;
   }
 
-  const YAML::Node env = c.require(root, "environment", "the problem file", "environment: {model: spring, stiffness: rigid}");
+  const YAML::Node env =
+      p.robot ? root["environment"] : c.require(root, "environment", "the problem file", "environment: {model: spring, stiffness: rigid}");
+  p.has_environment = static_cast<bool>(env);
+  if (env) {
   c.keys(env, "environment", {"model", "stiffness", "damping"});
   if (const YAML::Node m = env["model"]) {
     const std::string s = c.string(m, "environment.model");
@@ -262,6 +271,7 @@ Problem loadProblem(const std::string& path) {
       c.fail(d, "environment.damping applies to model: spring_damper only", "no damping with model: spring");
     p.environment.damping = c.number(d, "environment.damping", "a non-negative number (N s/m)");
     if (p.environment.damping < 0.0) c.fail(d, "environment.damping is negative", "a non-negative number (N s/m)");
+  }
   }
 
   if (const YAML::Node ce = root["certify"]) {

@@ -45,6 +45,8 @@ struct Problem {
   std::optional<WorkspaceSpec> workspace;
   bool has_uncertainty = false;
   ControllerSpec controller;
+  bool has_controller = false;   //!< optional with a robot: (cstab-inspect needs none)
+  bool has_environment = false;
   std::optional<ComplianceSpec> compliance;
   EnvironmentSpec environment;
   double rel_tol = 1e-4;       //!< certify.rel_tol
