@@ -9,6 +9,7 @@
 #include "cstab/io/report.hpp"
 #include "cstab/model/algorithms.hpp"
 #include "cstab/model/model_problem.hpp"
+#include "cstab/model/uncertainty.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
   try {
     const Problem p = loadProblem(problem_path);
     const RobotModel m = loadProblemRobot(p);
+    const UncertainModel um(m, p.uncertainty, p.path);  // validates the uncertainty set against the chain
     const int n = m.dof();
     const Eigen::VectorXd q = parseList(theta_s, "--theta", n);
     const Eigen::VectorXd qd = theta_dot_s.empty() ? Eigen::VectorXd::Zero(n) : parseList(theta_dot_s, "--theta-dot", n);

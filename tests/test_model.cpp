@@ -254,3 +254,115 @@ TEST_CASE("URDF errors name the file", "[model][bad]") {
   CHECK_THROWS_AS(loadUrdfChain("data/robots/planar2r.urdf", "tool", "base_link"), InputError);
   CHECK_THROWS_AS(taskRows({"x", "y", "z"}, 2, "p.yaml"), InputError);
 }
+
+#include "cstab/model/uncertainty.hpp"
+
+namespace {
+UncertaintySpec spec2r(double mlo, double mhi, double plo, double phi) {
+  UncertaintySpec u;
+  LinkUncertaintySpec l;
+  l.link = "link2";
+  l.mass = Range{mlo, mhi};
+  u.links.push_back(l);
+  PayloadSpec p;
+  p.link = "tool";
+  p.mass = Range{plo, phi};
+  p.com = {Range{0, 0}, Range{0, 0}, Range{0, 0}};
+  u.payload = p;
+  FrictionSpec f;
+  f.joint = "elbow";
+  f.viscous = Range{0.0, 0.1};
+  f.coulomb = Range{0.0, 0.5};
+  u.friction.push_back(f);
+  return u;
+}
+}  // namespace
+
+TEST_CASE("uncertainty: nominal point, mass scaling and a payload against closed forms", "[model][uncertainty]") {
+  const RobotModel m = load(kRobots[0]);
+  const UncertainModel um(m, spec2r(1.2, 1.8, 0.0, 0.5), "p.yaml");
+  REQUIRE(um.dim() == 1 + 4 + 2);
+  std::mt19937 rng(13);
+  for (int t = 0; t < 50; ++t) {
+    const VectorXd q = randomQ(rng, 2), qd = randomQ(rng, 2, 2.0);
+    const auto f = forwardKinematics<double>(m, q);
+    const MatrixXd Mbar = massMatrix(m, f);
+    // the URDF parameters reproduce M-bar (nominal link2 mass is 1.5; no payload, no friction)
+    VectorXd pi = um.nominalPoint();
+    CHECK(relErr(massMatrix(m, f, um.bodies<double>(m, pi)), Mbar) < 1e-14);
+    // link2 mass 1.5 -> 1.8 scales link2's whole contribution by 1.2; a 0.4 kg point mass at the tool
+    // adds 0.4 J^T J
+    pi(0) = 1.8;
+    pi(1) = 0.4;
+    const MatrixXd Mpi = massMatrix(m, f, um.bodies<double>(m, pi));
+    RobotModel only1 = m;
+    only1.joints[1].body = RigidInertia{};  // link1 alone
+    for (auto& part : only1.joints[1].parts) part.nominal = RigidInertia{};
+    const MatrixXd M1 = massMatrix(only1, f);
+    const MatrixXd J = taskJacobian(m, f);
+    CHECK(relErr(Mpi, M1 + 1.2 * (Mbar - M1) + 0.4 * J.transpose() * J) < 1e-13);
+    // friction enters C as b qd + fc sign(qd) on the elbow
+    pi(5) = 0.07;
+    pi(6) = 0.3;
+    const VectorXd tf = um.frictionTorque<double>(pi, qd);
+    CHECK(tf(0) == 0.0);
+    CHECK(tf(1) == Approx(0.07 * qd(1) + 0.3 * (qd(1) > 0 ? 1.0 : -1.0)));
+  }
+}
+
+TEST_CASE("uncertainty: interval boxes of (theta, pi) enclose M_pi and C_pi", "[model][uncertainty][interval]") {
+  const RobotModel m = load(kRobots[0]);
+  const UncertainModel um(m, spec2r(1.2, 1.8, 0.0, 0.5), "p.yaml");
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int box = 0; box < 20; ++box) {
+    VecX<Interval> Q(2), Qd(2);
+    for (int i = 0; i < 2; ++i) {
+      const double c = -3 + 6 * u(rng), cd = -2 + 4 * u(rng), w = 0.2 * u(rng);
+      Q(i) = Interval(c - w, c + w);
+      Qd(i) = Interval(cd - w, cd + w);
+    }
+    const VecX<Interval> P = um.box();
+    const auto F = forwardKinematics<Interval>(m, Q);
+    const auto B = um.bodies<Interval>(m, P);
+    const MatX<Interval> MI = massMatrix(m, F, B);
+    const VecX<Interval> CI = VecX<Interval>(biasForces(m, F, Qd, m.gravity, B) + um.frictionTorque<Interval>(P, Qd));
+    for (int s = 0; s < 300; ++s) {
+      VectorXd q(2), qd(2), pi(um.dim());
+      for (int i = 0; i < 2; ++i) {
+        q(i) = Q(i).lo() + u(rng) * (Q(i).hi() - Q(i).lo());
+        qd(i) = Qd(i).lo() + u(rng) * (Qd(i).hi() - Qd(i).lo());
+      }
+      for (int i = 0; i < um.dim(); ++i) pi(i) = P(i).lo() + u(rng) * (P(i).hi() - P(i).lo());
+      const auto f = forwardKinematics<double>(m, q);
+      const auto b = um.bodies<double>(m, pi);
+      const MatrixXd M = massMatrix(m, f, b);
+      const VectorXd C = biasForces(m, f, qd, m.gravity, b) + um.frictionTorque<double>(pi, qd);
+      for (int r = 0; r < 2; ++r) {
+        REQUIRE(CI(r).contains(C(r)));
+        for (int k = 0; k < 2; ++k) REQUIRE(MI(r, k).contains(M(r, k)));
+      }
+    }
+  }
+}
+
+TEST_CASE("uncertainty entries that do not fit the chain are errors", "[model][uncertainty][bad]") {
+  const RobotModel m = load(kRobots[0]);
+  UncertaintySpec u;
+  LinkUncertaintySpec l;
+  l.link = "link9";
+  l.line = 12;
+  l.mass = Range{1, 2};
+  u.links.push_back(l);
+  try {
+    UncertainModel(m, u, "p.yaml");
+    FAIL("no exception");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("p.yaml:12") != std::string::npos);
+  }
+  UncertaintySpec f;
+  FrictionSpec fs;
+  fs.joint = "wrist";
+  f.friction.push_back(fs);
+  CHECK_THROWS_AS(UncertainModel(m, f, "p.yaml"), InputError);
+}

@@ -123,3 +123,23 @@ TEST_CASE("structural errors: brackets, joints, directions, sections", "[problem
   expectError("damp.yaml", "controller: {Kp: [1, 1], Kv: [1, 1]}\nenvironment: {stiffness: 10, damping: 2}\n", 2,
               "spring_damper");
 }
+
+TEST_CASE("uncertainty sets parse, and bad entries point at their line", "[problem][uncertainty]") {
+  const std::string base = "robot: {urdf: r.urdf, base: b, tip: t, task_space: [x, y]}\n";
+  const Problem p = loadProblem(writeTemp("unc.yaml", base +
+                                                          "uncertainty:\n"
+                                                          "  links:\n"
+                                                          "    link2: {mass: [1.8, 2.2], com_offset: [[-0.01, 0.01], 0, 0]}\n"
+                                                          "  payload: {link: tool, mass: [0.0, 0.5], com: [0, 0, 0]}\n"
+                                                          "  friction: {shoulder: {viscous: [0, 0.1], coulomb: [0, 0.5]}}\n"));
+  REQUIRE(p.uncertainty.links.size() == 1);
+  CHECK(p.uncertainty.links[0].mass->hi == 2.2);
+  CHECK(p.uncertainty.links[0].com_offset->at(0).lo == -0.01);
+  CHECK(p.uncertainty.links[0].line == 5);
+  CHECK(p.uncertainty.payload->mass.hi == 0.5);
+  CHECK(p.uncertainty.friction[0].coulomb.hi == 0.5);
+  CHECK_FALSE(p.has_controller);
+  expectError("unc1.yaml", base + "uncertainty:\n  links:\n    link2: {mass: [-1, 2]}\n", 4, "negative");
+  expectError("unc2.yaml", base + "uncertainty:\n  links:\n    link2: {mas: [1, 2]}\n", 4, "unknown key 'mas'");
+  expectError("unc3.yaml", base + "uncertainty:\n  friction:\n    j1: {viscous: [0.2, 0.1]}\n", 4, "lower > upper");
+}

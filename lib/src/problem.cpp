@@ -170,7 +170,75 @@ Problem loadProblem(const std::string& path) {
   }
   if (const YAML::Node u = root["uncertainty"]) {
     c.keys(u, "uncertainty", {"links", "payload", "friction"});
-    p.has_uncertainty = true;  // parsed in full by the robot-model layer
+    p.has_uncertainty = true;
+    auto range = [&](const YAML::Node& n, const std::string& what, bool nonneg) {
+      Range r;
+      if (n.IsSequence()) {
+        const auto pr = c.pair(n, what, true);
+        r = {pr[0], pr[1]};
+      } else {
+        const double v = c.number(n, what, "a number or [lower, upper]");
+        r = {v, v};
+      }
+      if (nonneg && r.lo < 0.0) c.fail(n, what + " is negative", "a non-negative number or [lower, upper]");
+      return r;
+    };
+    auto triple = [&](const YAML::Node& n, const std::string& what) {
+      if (!n.IsSequence() || n.size() != 3) c.fail(n, what + " must have 3 components", "[x, y, z], each a number or [lower, upper]");
+      std::array<Range, 3> t;
+      for (int i = 0; i < 3; ++i) t[i] = range(n[i], what, false);
+      return t;
+    };
+    if (const YAML::Node links = u["links"]) {
+      if (!links.IsMap()) c.fail(links, "uncertainty.links must be a mapping", "link_name: {mass: [lo, hi]}");
+      for (auto it = links.begin(); it != links.end(); ++it) {
+        const std::string name = it->first.Scalar();
+        const YAML::Node v = it->second;
+        c.keys(v, "uncertainty.links." + name, {"mass", "com_offset", "inertia"});
+        LinkUncertaintySpec l;
+        l.link = name;
+        l.line = it->first.Mark().line + 1;
+        if (const YAML::Node m = v["mass"]) {
+          l.mass = range(m, "uncertainty.links." + name + ".mass", true);
+          if (!(l.mass->hi > 0.0)) c.fail(m, "uncertainty.links." + name + ".mass is zero", "a positive mass range (kg)");
+        }
+        if (const YAML::Node co = v["com_offset"]) l.com_offset = triple(co, "uncertainty.links." + name + ".com_offset");
+        if (const YAML::Node in = v["inertia"]) {
+          c.keys(in, "uncertainty.links." + name + ".inertia", {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
+          std::array<Range, 6> t;
+          const char* keys[6] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
+          for (int i = 0; i < 6; ++i) {
+            const YAML::Node e = in[keys[i]];
+            if (!e) c.fail(in, "uncertainty.links." + name + ".inertia needs " + keys[i], "all of ixx, iyy, izz, ixy, ixz, iyz");
+            t[i] = range(e, std::string("inertia ") + keys[i], i < 3);
+          }
+          l.inertia = t;
+        }
+        p.uncertainty.links.push_back(l);
+      }
+    }
+    if (const YAML::Node pl = u["payload"]) {
+      c.keys(pl, "uncertainty.payload", {"link", "mass", "com"});
+      PayloadSpec ps;
+      ps.link = c.string(c.require(pl, "link", "uncertainty.payload", "link: <link name>"), "uncertainty.payload.link");
+      ps.line = pl.Mark().line + 1;
+      ps.mass = range(c.require(pl, "mass", "uncertainty.payload", "mass: [0.0, 0.5]"), "uncertainty.payload.mass", true);
+      if (const YAML::Node com = pl["com"]) ps.com = triple(com, "uncertainty.payload.com");
+      p.uncertainty.payload = ps;
+    }
+    if (const YAML::Node fr = u["friction"]) {
+      if (!fr.IsMap()) c.fail(fr, "uncertainty.friction must be a mapping", "joint_name: {viscous: [lo, hi], coulomb: [lo, hi]}");
+      for (auto it = fr.begin(); it != fr.end(); ++it) {
+        const std::string name = it->first.Scalar();
+        c.keys(it->second, "uncertainty.friction." + name, {"viscous", "coulomb"});
+        FrictionSpec f;
+        f.joint = name;
+        f.line = it->first.Mark().line + 1;
+        if (const YAML::Node v = it->second["viscous"]) f.viscous = range(v, "friction viscous", true);
+        if (const YAML::Node v = it->second["coulomb"]) f.coulomb = range(v, "friction coulomb", true);
+        p.uncertainty.friction.push_back(f);
+      }
+    }
   }
 
   // controller: required for a file without robot: (synthesis only)

@@ -89,13 +89,15 @@ RigidInertia linkInertia(const urdf::LinkConstSharedPtr& l) {
 
 // Lumps `link` and every link below it through fixed joints that are not on the chain.
 void lumpFixed(const urdf::ModelInterface& model, const urdf::LinkConstSharedPtr& link, const Pose& body_to_link,
-               const std::set<std::string>& chain_links, RigidInertia& acc, std::vector<std::string>& notes) {
-  acc = combine(acc, transformed(linkInertia(link), body_to_link.R, body_to_link.p));
+               const std::set<std::string>& chain_links, ChainJoint& body, std::vector<std::string>& notes) {
+  const RigidInertia li = linkInertia(link);
+  body.body = combine(body.body, transformed(li, body_to_link.R, body_to_link.p));
+  body.parts.push_back(LinkPart{link->name, li, body_to_link.R, body_to_link.p});
   for (const auto& j : link->child_joints) {
     if (chain_links.count(j->child_link_name)) continue;
     if (j->type == urdf::Joint::FIXED)
       lumpFixed(model, model.getLink(j->child_link_name), body_to_link * toPose(j->parent_to_joint_origin_transform),
-                chain_links, acc, notes);
+                chain_links, body, notes);
     else
       notes.push_back("side branch at joint '" + j->name + "' is not on the base-tip chain and is ignored");
   }
@@ -154,7 +156,7 @@ RobotModel loadUrdfChain(const std::string& path, const std::string& base, const
     const urdf::LinkConstSharedPtr child = model->getLink(j->child_link_name);
     if (j->type == urdf::Joint::FIXED) {
       body_to_link = body_to_link * o;
-      if (have_body) lumpFixed(*model, child, body_to_link, chain_links, m.joints.back().body, m.notes);
+      if (have_body) lumpFixed(*model, child, body_to_link, chain_links, m.joints.back(), m.notes);
       continue;
     }
     ChainJoint cj;
@@ -179,7 +181,7 @@ RobotModel loadUrdfChain(const std::string& path, const std::string& base, const
     m.joints.push_back(cj);
     have_body = true;
     body_to_link = Pose{};
-    lumpFixed(*model, child, body_to_link, chain_links, m.joints.back().body, m.notes);
+    lumpFixed(*model, child, body_to_link, chain_links, m.joints.back(), m.notes);
   }
   if (m.joints.empty())
     throw InputError(path + ": no moving joint between '" + base + "' and '" + tip + "'; expected a chain with joints");

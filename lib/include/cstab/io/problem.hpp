@@ -27,6 +27,35 @@ struct WorkspaceSpec {
   std::optional<double> max_joint_speed;
 };
 
+// The uncertainty set of DESIGN §6 as written (names are resolved against the URDF by
+// UncertainModel). Ranges are [lo, hi]; an exact value is lo == hi.
+struct Range {
+  double lo = 0.0, hi = 0.0;
+};
+struct LinkUncertaintySpec {
+  std::string link;
+  int line = 0;
+  std::optional<Range> mass;                    //!< kg (inertia and first moment scale with it)
+  std::optional<std::array<Range, 3>> com_offset;  //!< m, added to the URDF COM, link frame
+  std::optional<std::array<Range, 6>> inertia;  //!< ixx, iyy, izz, ixy, ixz, iyz about the COM (replaces scaling)
+};
+struct PayloadSpec {
+  std::string link;
+  int line = 0;
+  Range mass;
+  std::array<Range, 3> com{};                   //!< in the link frame
+};
+struct FrictionSpec {
+  std::string joint;
+  int line = 0;
+  Range viscous, coulomb;                       //!< N m s/rad and N m
+};
+struct UncertaintySpec {
+  std::vector<LinkUncertaintySpec> links;
+  std::optional<PayloadSpec> payload;
+  std::vector<FrictionSpec> friction;
+};
+
 struct ControllerSpec {
   PdGains gains;               //!< per joint; scalars are broadcast once n is known
   bool per_joint = false;      //!< Kp or Kv was given as a list
@@ -44,6 +73,7 @@ struct Problem {
   std::optional<RobotSpec> robot;
   std::optional<WorkspaceSpec> workspace;
   bool has_uncertainty = false;
+  UncertaintySpec uncertainty;
   ControllerSpec controller;
   bool has_controller = false;   //!< optional with a robot: (cstab-inspect needs none)
   bool has_environment = false;

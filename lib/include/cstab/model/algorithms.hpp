@@ -146,30 +146,73 @@ template <class S> MatX<S> taskJacobian(const RobotModel& m, const ChainFrames<S
   return Jt;
 }
 
-// Spatial inertia of body i at the base origin, base-frame axes ([w; v] ordering):
-//   [[I_c - m [c]x^2, m [c]x], [-m [c]x, m 1]],  c the COM in the base frame.
-template <class S> Mat6<S> spatialInertia(const RigidInertia& b, const Mat3<S>& R, const Vec3<S>& p) {
-  const Vec3<S> c = p + detail::mul(R, detail::cast3<S>(b.com));
-  const Mat3<S> Ic = detail::mul(detail::mul(R, detail::cast3<S>(b.inertia)), Mat3<S>(R.transpose()));
-  const Mat3<S> C = detail::skew(c);
-  const S mass(b.mass);
+// Inertial parameters of a body, linear in the physical parameters (so that an interval box
+// of masses and COMs needs no division): mass m, first moment h = m c and rotational
+// inertia about the frame origin I_O = I_c - m [c]x^2, all in that body's frame.
+template <class S> struct BodyParams {
+  S m;
+  Vec3<S> h;
+  Mat3<S> I_O;
+};
+
+template <class S> BodyParams<S> toParams(const RigidInertia& b) {
+  BodyParams<S> r;
+  r.m = S(b.mass);
+  const Eigen::Vector3d h = b.mass * b.com;
+  r.h = detail::cast3<S>(h);
+  Eigen::Matrix3d C;
+  C << 0.0, -b.com(2), b.com(1), b.com(2), 0.0, -b.com(0), -b.com(1), b.com(0), 0.0;
+  r.I_O = detail::cast3<S>(Eigen::Matrix3d(b.inertia - b.mass * C * C));
+  return r;
+}
+
+// The same body seen from a frame in which its frame has rotation R and origin p:
+//   h' = m p + R h,   I_O' = R I_O R^T - m [p]x^2 - ([p]x [R h]x + [R h]x [p]x).
+template <class S> BodyParams<S> transformParams(const BodyParams<S>& b, const Mat3<S>& R, const Vec3<S>& p) {
+  BodyParams<S> r;
+  r.m = b.m;
+  const Vec3<S> Rh = detail::mul(R, b.h);
+  r.h = p * b.m + Rh;
+  const Mat3<S> P = detail::skew(p), H = detail::skew(Rh);
+  r.I_O = detail::mul(detail::mul(R, b.I_O), Mat3<S>(R.transpose())) - detail::mul(P, P) * b.m -
+          (detail::mul(P, H) + detail::mul(H, P));
+  return r;
+}
+
+template <class S> BodyParams<S> addParams(const BodyParams<S>& a, const BodyParams<S>& b) {
+  return {a.m + b.m, a.h + b.h, a.I_O + b.I_O};
+}
+
+// The nominal (URDF) bodies of the chain.
+template <class S> std::vector<BodyParams<S>> nominalBodies(const RobotModel& m) {
+  std::vector<BodyParams<S>> out;
+  for (const ChainJoint& j : m.joints) out.push_back(toParams<S>(j.body));
+  return out;
+}
+
+// Spatial inertia at the base origin, base-frame axes ([w; v] ordering):
+//   [[I_O, [h]x], [[h]x^T, m 1]]  with the body's parameters moved to the base frame.
+template <class S> Mat6<S> spatialInertia(const BodyParams<S>& body, const Mat3<S>& R, const Vec3<S>& p) {
+  const BodyParams<S> w = transformParams(body, R, p);
+  const Mat3<S> H = detail::skew(w.h);
   Mat6<S> I;
-  I.template topLeftCorner<3, 3>() = Ic - detail::mul(C, C) * mass;
-  I.template topRightCorner<3, 3>() = C * mass;
-  I.template bottomLeftCorner<3, 3>() = -(C * mass);
-  I.template bottomRightCorner<3, 3>() = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity())) * mass;
+  I.template topLeftCorner<3, 3>() = w.I_O;
+  I.template topRightCorner<3, 3>() = H;
+  I.template bottomLeftCorner<3, 3>() = Mat3<S>(H.transpose());
+  I.template bottomRightCorner<3, 3>() = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity())) * w.m;
   return I;
 }
 
 // Joint-space inertia matrix M(q), composite rigid body algorithm:
 // M_ij = S_i^T I^c_max(i,j) S_j with I^c_k the composite inertia of bodies k..n.
-template <class S> MatX<S> massMatrix(const RobotModel& m, const ChainFrames<S>& f) {
+template <class S>
+MatX<S> massMatrix(const RobotModel& m, const ChainFrames<S>& f, const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
   std::vector<Vec6<S>> Sv(n);
   std::vector<Mat6<S>> Ic(n);
   for (int i = 0; i < n; ++i) Sv[i] = motionSubspace(m, f, i);
   for (int i = n - 1; i >= 0; --i) {
-    Ic[i] = spatialInertia(m.joints[i].body, f.R[i], f.p[i]);
+    Ic[i] = spatialInertia(bodies[i], f.R[i], f.p[i]);
     if (i + 1 < n) Ic[i] = Ic[i] + Ic[i + 1];
   }
   MatX<S> M(n, n);
@@ -187,8 +230,13 @@ template <class S> MatX<S> massMatrix(const RobotModel& m, const ChainFrames<S>&
 
 // C(q, qdot): Coriolis, centrifugal and gravity torques, the recursive Newton-Euler algorithm
 // at zero joint acceleration (so that M qddot + C = tau, (1)).
+template <class S> MatX<S> massMatrix(const RobotModel& m, const ChainFrames<S>& f) {
+  return massMatrix(m, f, nominalBodies<S>(m));
+}
+
 template <class S>
-VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& qd, const Eigen::Vector3d& gravity) {
+VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& qd, const Eigen::Vector3d& gravity,
+                   const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
   auto crm = [](const Vec6<S>& V, const Vec6<S>& X) {  // V x X (motion)
     const Vec3<S> w = V.template head<3>(), v = V.template tail<3>();
@@ -215,7 +263,7 @@ VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& 
     Sv[i] = motionSubspace(m, f, i);
     V = V + Sv[i] * qd(i);
     A = A + crm(V, Vec6<S>(Sv[i] * qd(i)));
-    const Mat6<S> I = spatialInertia(m.joints[i].body, f.R[i], f.p[i]);
+    const Mat6<S> I = spatialInertia(bodies[i], f.R[i], f.p[i]);
     Fv[i] = I * A + crf(V, Vec6<S>(I * V));
   }
   VecX<S> tau(n);
@@ -227,6 +275,11 @@ VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& 
     tau(i) = t;
   }
   return tau;
+}
+
+template <class S>
+VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& qd, const Eigen::Vector3d& gravity) {
+  return biasForces(m, f, qd, gravity, nominalBodies<S>(m));
 }
 
 // Task coordinates of the tip: position components for x, y, z; for rx, ry, rz the

@@ -24,6 +24,15 @@ RigidInertia combine(const RigidInertia& a, const RigidInertia& b);
 // The inertia of b expressed in a frame where b's frame has rotation R and origin p.
 RigidInertia transformed(const RigidInertia& b, const Eigen::Matrix3d& R, const Eigen::Vector3d& p);
 
+// One URDF link's inertia as lumped into a chain body (kept so that an uncertainty set can
+// replace the nominal part by the actual one).
+struct LinkPart {
+  std::string link;
+  RigidInertia nominal;                              //!< in the link frame (URDF <inertial>)
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();   //!< link frame -> body frame
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+};
+
 struct ChainJoint {
   std::string name;
   std::string child_link;
@@ -34,6 +43,7 @@ struct ChainJoint {
   double lower = -1e300, upper = 1e300;                    //!< limits (continuous: unlimited)
   bool limited = false;
   RigidInertia body;                                       //!< the child body (lumped), in its frame
+  std::vector<LinkPart> parts;                             //!< the links lumped into `body`
 };
 
 struct RobotModel {

@@ -1,0 +1,120 @@
+// The actual robot as a function of a parameter vector pi (DESIGN §2, §6): M_pi(theta),
+// C_pi(theta, theta_dot) for pi in the box Pi of the problem's uncertainty set. The URDF
+// stays the nominal model M-bar, C-bar; the nominal point lies in Pi.
+//
+// Parameters, in this order: for each uncertain link its mass (when a range is given), its
+// COM offset (3, when given), its inertia about the COM (6, when given; otherwise the
+// nominal inertia scaled by mass / nominal mass); the payload's mass and COM (4); per joint
+// with friction the viscous and Coulomb coefficients (2). Friction enters C as
+// b theta_dot + f_c sign(theta_dot), with sign hulled to [-1, 1] on an interval that
+// contains 0 (the set-valued Coulomb law at rest).
+#pragma once
+
+#include "cstab/io/problem.hpp"
+#include "cstab/model/algorithms.hpp"
+#include "cstab/numeric/interval.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cstab {
+
+namespace detail {
+inline double signOf(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
+inline Interval signOf(const Interval& x) {
+  if (x.lo() > 0.0) return Interval(1.0);
+  if (x.hi() < 0.0) return Interval(-1.0);
+  if (x.lo() == 0.0 && x.hi() == 0.0) return Interval(0.0);
+  return Interval(-1.0, 1.0);  // both branches: the hull
+}
+template <class S> S signOf(const S& x) { return S(signOf(static_cast<double>(x.value()))); }
+}  // namespace detail
+
+class UncertainModel {
+ public:
+  UncertainModel() = default;
+  // Resolves link and joint names against the chain; throws InputError naming `where` and
+  // the line of the entry that does not fit.
+  UncertainModel(const RobotModel& robot, const UncertaintySpec& spec, const std::string& where);
+
+  int dim() const { return static_cast<int>(lo_.size()); }
+  const std::vector<std::string>& names() const { return names_; }
+  VecX<Interval> box() const;
+  Eigen::VectorXd nominalPoint() const;  //!< the parameters of the URDF model (clipped into the box)
+  bool empty() const { return dim() == 0; }
+
+  template <class S> std::vector<BodyParams<S>> bodies(const RobotModel& m, const VecX<S>& pi) const;
+  template <class S> VecX<S> frictionTorque(const VecX<S>& pi, const VecX<S>& qd) const;
+
+ private:
+  struct LinkParams {
+    std::string link;
+    int mass = -1, com = -1, inertia = -1;  // first index in pi, or -1
+  };
+  struct Friction {
+    int joint = 0, index = 0;
+  };
+  std::vector<LinkParams> links_;
+  std::string payload_link_;
+  int payload_ = -1;
+  std::vector<Friction> friction_;
+  std::vector<double> lo_, hi_, nominal_;
+  std::vector<std::string> names_;
+
+  template <class S> BodyParams<S> linkParams(const LinkPart& part, const VecX<S>& pi) const;
+};
+
+template <class S> BodyParams<S> UncertainModel::linkParams(const LinkPart& part, const VecX<S>& pi) const {
+  const LinkParams* lp = nullptr;
+  for (const LinkParams& l : links_)
+    if (l.link == part.link) lp = &l;
+  if (!lp) return toParams<S>(part.nominal);
+  const RigidInertia& n0 = part.nominal;
+  const S m = lp->mass >= 0 ? pi(lp->mass) : S(n0.mass);
+  Vec3<S> c = detail::cast3<S>(n0.com);
+  if (lp->com >= 0)
+    for (int k = 0; k < 3; ++k) c(k) = c(k) + pi(lp->com + k);
+  Mat3<S> Ic;
+  if (lp->inertia >= 0) {
+    const int b = lp->inertia;
+    Ic << pi(b), pi(b + 3), pi(b + 4), pi(b + 3), pi(b + 1), pi(b + 5), pi(b + 4), pi(b + 5), pi(b + 2);
+  } else if (n0.mass > 0.0) {
+    Ic = detail::cast3<S>(n0.inertia) * (m / S(n0.mass));  // scales with mass
+  } else {
+    Ic = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Zero()));
+  }
+  const Mat3<S> C = detail::skew(c);
+  return {m, c * m, Mat3<S>(Ic - detail::mul(C, C) * m)};
+}
+
+template <class S> std::vector<BodyParams<S>> UncertainModel::bodies(const RobotModel& m, const VecX<S>& pi) const {
+  std::vector<BodyParams<S>> out;
+  for (const ChainJoint& j : m.joints) {
+    BodyParams<S> b{S(0.0), detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero())),
+                    detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Zero()))};
+    for (const LinkPart& part : j.parts) {
+      const Mat3<S> R = detail::cast3<S>(part.R);
+      const Vec3<S> p = detail::cast3<S>(part.p);
+      b = addParams(b, transformParams(linkParams(part, pi), R, p));
+      if (payload_ >= 0 && part.link == payload_link_) {
+        const S mp = pi(payload_);
+        const Vec3<S> cp(pi(payload_ + 1), pi(payload_ + 2), pi(payload_ + 3));
+        const Mat3<S> Cp = detail::skew(cp);
+        const BodyParams<S> point{mp, cp * mp, Mat3<S>(-(detail::mul(Cp, Cp) * mp))};
+        b = addParams(b, transformParams(point, R, p));
+      }
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+template <class S> VecX<S> UncertainModel::frictionTorque(const VecX<S>& pi, const VecX<S>& qd) const {
+  VecX<S> tau(qd.size());
+  for (int i = 0; i < qd.size(); ++i) tau(i) = S(0.0);
+  for (const Friction& f : friction_)
+    tau(f.joint) = qd(f.joint) * pi(f.index) + detail::signOf(qd(f.joint)) * pi(f.index + 1);
+  return tau;
+}
+
+}  // namespace cstab

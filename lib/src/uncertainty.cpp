@@ -1,0 +1,84 @@
+#include "cstab/model/uncertainty.hpp"
+
+#include "cstab/errors.hpp"
+
+#include <algorithm>
+
+namespace cstab {
+
+UncertainModel::UncertainModel(const RobotModel& robot, const UncertaintySpec& spec, const std::string& where) {
+  auto at = [&](int line) { return where + (line > 0 ? ":" + std::to_string(line) : std::string()); };
+  auto findPart = [&](const std::string& link) -> const LinkPart* {
+    for (const ChainJoint& j : robot.joints)
+      for (const LinkPart& p : j.parts)
+        if (p.link == link) return &p;
+    return nullptr;
+  };
+  auto add = [&](const std::string& name, Range r, double nominal) {
+    names_.push_back(name);
+    lo_.push_back(r.lo);
+    hi_.push_back(r.hi);
+    nominal_.push_back(std::min(std::max(nominal, r.lo), r.hi));
+    return static_cast<int>(lo_.size()) - 1;
+  };
+  for (const LinkUncertaintySpec& l : spec.links) {
+    const LinkPart* part = findPart(l.link);
+    if (!part)
+      throw InputError(at(l.line) + ": uncertainty.links names '" + l.link +
+                       "', which is not a link of the chain that moves; expected a link between robot.base and robot.tip");
+    LinkParams lp;
+    lp.link = l.link;
+    if (l.mass) lp.mass = add(l.link + ".mass", *l.mass, part->nominal.mass);
+    if (l.com_offset) {
+      const char* ax[3] = {"x", "y", "z"};
+      for (int k = 0; k < 3; ++k) {
+        const int idx = add(l.link + ".com_offset." + ax[k], (*l.com_offset)[k], 0.0);
+        if (k == 0) lp.com = idx;
+      }
+    }
+    if (l.inertia) {
+      const Eigen::Matrix3d& I = part->nominal.inertia;
+      const double nom[6] = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)};
+      const char* key[6] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
+      for (int k = 0; k < 6; ++k) {
+        const int idx = add(l.link + ".inertia." + key[k], (*l.inertia)[k], nom[k]);
+        if (k == 0) lp.inertia = idx;
+      }
+    }
+    links_.push_back(lp);
+  }
+  if (spec.payload) {
+    if (!findPart(spec.payload->link))
+      throw InputError(at(spec.payload->line) + ": uncertainty.payload.link '" + spec.payload->link +
+                       "' is not a link of the moving chain; expected a link between robot.base and robot.tip");
+    payload_link_ = spec.payload->link;
+    payload_ = add("payload.mass", spec.payload->mass, 0.0);
+    const char* ax[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) add(std::string("payload.com.") + ax[k], spec.payload->com[k], 0.0);
+  }
+  for (const FrictionSpec& f : spec.friction) {
+    int joint = -1;
+    for (int i = 0; i < robot.dof(); ++i)
+      if (robot.joints[i].name == f.joint) joint = i;
+    if (joint < 0)
+      throw InputError(at(f.line) + ": uncertainty.friction names '" + f.joint +
+                       "', which is not a moving joint of the chain; expected one of the chain's joints");
+    Friction fr;
+    fr.joint = joint;
+    fr.index = add(f.joint + ".viscous", f.viscous, 0.0);
+    add(f.joint + ".coulomb", f.coulomb, 0.0);
+    friction_.push_back(fr);
+  }
+}
+
+VecX<Interval> UncertainModel::box() const {
+  VecX<Interval> b(dim());
+  for (int i = 0; i < dim(); ++i) b(i) = Interval(lo_[i], hi_[i]);
+  return b;
+}
+
+Eigen::VectorXd UncertainModel::nominalPoint() const {
+  return Eigen::Map<const Eigen::VectorXd>(nominal_.data(), dim());
+}
+
+}  // namespace cstab
