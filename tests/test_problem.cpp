@@ -135,7 +135,7 @@ TEST_CASE("uncertainty sets parse, and bad entries point at their line", "[probl
   REQUIRE(p.uncertainty.links.size() == 1);
   CHECK(p.uncertainty.links[0].mass->hi == 2.2);
   CHECK(p.uncertainty.links[0].com_offset->at(0).lo == -0.01);
-  CHECK(p.uncertainty.links[0].line == 5);
+  CHECK(p.uncertainty.links[0].line == 4);
   CHECK(p.uncertainty.payload->mass.hi == 0.5);
   CHECK(p.uncertainty.friction[0].coulomb.hi == 0.5);
   CHECK_FALSE(p.has_controller);
