@@ -31,6 +31,10 @@ struct RobotCase {
 const std::vector<RobotCase> kRobots = {
     {"data/robots/planar2r.urdf", "base_link", "tool", {"x", "y"}},
     {"data/robots/elbow3.urdf", "base_link", "tool", {"x", "y", "z"}},
+    {"data/robots/minnesota2.urdf", "base_link", "tool", {"x", "y"}},
+    {"data/robots/puma560.urdf", "base_link", "flange", {"x", "y", "z", "rx", "ry", "rz"}},
+    {"data/robots/panda.urdf", "panda_link1", "panda_link8", {"x", "y", "z", "rx", "ry", "rz"}},
+    {"tests/data/scara3.urdf", "base_link", "tool", {"x", "y", "z"}},
 };
 
 RobotModel load(const RobotCase& c) {
@@ -56,8 +60,11 @@ KDL::Chain kdlChain(const RobotCase& c) {
     const auto& j = l->parent_joint;
     const KDL::Frame origin = kdlFrame(j->parent_to_joint_origin_transform);
     KDL::Joint kj(j->name, KDL::Joint::None);
+    const KDL::Vector axis = origin.M * KDL::Vector(j->axis.x, j->axis.y, j->axis.z);
     if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
-      kj = KDL::Joint(j->name, origin.p, origin.M * KDL::Vector(j->axis.x, j->axis.y, j->axis.z), KDL::Joint::RotAxis);
+      kj = KDL::Joint(j->name, origin.p, axis, KDL::Joint::RotAxis);
+    else if (j->type == urdf::Joint::PRISMATIC)
+      kj = KDL::Joint(j->name, origin.p, axis, KDL::Joint::TransAxis);
     KDL::RigidBodyInertia I = KDL::RigidBodyInertia::Zero();
     if (l->inertial) {
       // COM at io.p in the link frame; the COM inertia is given in the inertial frame:
@@ -181,8 +188,12 @@ TEST_CASE("Jacobian against finite differences, M against the sum over links", "
         const Eigen::Vector3d c = f.p[k] + f.R[k] * b.com;
         MatrixXd Jv = MatrixXd::Zero(3, n), Jw = MatrixXd::Zero(3, n);
         for (int i = 0; i <= k; ++i) {
-          Jv.col(i) = f.z[i].cross(c - f.p[i]);
-          Jw.col(i) = f.z[i];
+          if (m.joints[i].kind == JointKind::Revolute) {
+            Jv.col(i) = f.z[i].cross(c - f.p[i]);
+            Jw.col(i) = f.z[i];
+          } else {
+            Jv.col(i) = f.z[i];
+          }
         }
         Ms += b.mass * Jv.transpose() * Jv + Jw.transpose() * f.R[k] * b.inertia * f.R[k].transpose() * Jw;
       }
@@ -191,13 +202,14 @@ TEST_CASE("Jacobian against finite differences, M against the sum over links", "
   }
 }
 
-TEST_CASE("interval enclosures of M, J and C contain the values at random points of each box", "[model][interval]") {
+TEST_CASE("interval enclosures of M, J and C contain the values at 10^4 random points of each box",
+          "[model][interval]") {
   for (const RobotCase& rc : kRobots) {
     const RobotModel m = load(rc);
     const int n = m.dof();
     std::mt19937 rng(21);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (int box = 0; box < 20; ++box) {
+    for (int box = 0; box < 4; ++box) {
       const VectorXd c = randomQ(rng, n), cd = randomQ(rng, n, 2.0);
       const double w = std::pow(10.0, -3.0 * u(rng));  // widths from 1e-3 to 1 rad
       VecX<Interval> Q(n), Qd(n);
@@ -208,7 +220,8 @@ TEST_CASE("interval enclosures of M, J and C contain the values at random points
       const auto F = forwardKinematics<Interval>(m, Q);
       const MatX<Interval> JI = geometricJacobian(m, F), MI = massMatrix(m, F);
       const VecX<Interval> CI = biasForces(m, F, Qd, m.gravity);
-      for (int s = 0; s < 500; ++s) {
+      long misses = 0;
+      for (int s = 0; s < 10000; ++s) {
         VectorXd q(n), qd(n);
         for (int i = 0; i < n; ++i) {
           q(i) = Q(i).lo() + u(rng) * (Q(i).hi() - Q(i).lo());
@@ -218,14 +231,38 @@ TEST_CASE("interval enclosures of M, J and C contain the values at random points
         const MatrixXd J = geometricJacobian(m, f), M = massMatrix(m, f);
         const VectorXd C = biasForces(m, f, qd, m.gravity);
         for (int r = 0; r < 6; ++r)
-          for (int k = 0; k < n; ++k) REQUIRE(JI(r, k).contains(J(r, k)));
+          for (int k = 0; k < n; ++k) misses += !JI(r, k).contains(J(r, k));
         for (int r = 0; r < n; ++r) {
-          REQUIRE(CI(r).contains(C(r)));
-          for (int k = 0; k < n; ++k) REQUIRE(MI(r, k).contains(M(r, k)));
+          misses += !CI(r).contains(C(r));
+          for (int k = 0; k < n; ++k) misses += !MI(r, k).contains(M(r, k));
         }
       }
+      INFO(rc.urdf << " box " << box << " width " << w);
+      CHECK(misses == 0);
     }
   }
+}
+
+TEST_CASE("a deliberately shrunk enclosure is caught by the same sampling check", "[model][interval][broken]") {
+  const RobotModel m = load(kRobots[0]);
+  VecX<Interval> Q(2);
+  Q(0) = Interval(0.2, 0.4);
+  Q(1) = Interval(1.0, 1.3);
+  const MatX<Interval> MI = massMatrix(m, forwardKinematics<Interval>(m, Q));
+  // cut M(0,0)'s upper end down to its value at the box centre: a broken enclosure that the
+  // sampling check must catch (M(0,0) varies with q2 across the box)
+  VectorXd qc(2);
+  qc << 0.3, 1.15;
+  const Interval broken(MI(0, 0).lo(), massMatrix(m, forwardKinematics<double>(m, qc))(0, 0));
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  long misses = 0;
+  for (int s = 0; s < 10000; ++s) {
+    VectorXd q(2);
+    q << 0.2 + 0.2 * u(rng), 1.0 + 0.3 * u(rng);
+    misses += !broken.contains(massMatrix(m, forwardKinematics<double>(m, q))(0, 0));
+  }
+  CHECK(misses > 0);
 }
 
 TEST_CASE("the same code runs on automatic-differentiation scalars", "[model][autodiff]") {

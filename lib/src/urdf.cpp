@@ -24,7 +24,10 @@ Eigen::Matrix3d rpyToMatrix(double roll, double pitch, double yaw) {
 RigidInertia combine(const RigidInertia& a, const RigidInertia& b) {
   RigidInertia r;
   r.mass = a.mass + b.mass;
-  if (r.mass <= 0.0) return r;
+  if (r.mass <= 0.0) {  // massless parts may still carry rotational inertia (PUMA link 1 in AKB)
+    r.inertia = a.inertia + b.inertia;
+    return r;
+  }
   r.com = (a.mass * a.com + b.mass * b.com) / r.mass;
   auto shift = [&](const RigidInertia& x) {
     const Eigen::Vector3d d = x.com - r.com;
