@@ -105,6 +105,11 @@ int main(int argc, char** argv) {
     std::cout << "  J =\n" << text(J) << "  M =\n" << text(M) << "  C =\n" << text(C) << "  in_workspace = "
               << (in_ws ? "true" : "false") << "\n";
     for (const std::string& note : m.notes) std::cout << "  note: " << note << "\n";
+    for (int row : m.task_rows)
+      if (row >= 3) {
+        std::cout << "  note: rx, ry, rz in x are the roll, pitch and yaw (Z-Y-X Euler angles) of the tip frame\n";
+        break;
+      }
     if (!json_path.empty()) {
       nlohmann::json j;
       j["theta"] = std::vector<double>(q.data(), q.data() + n);

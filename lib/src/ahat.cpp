@@ -41,6 +41,15 @@ struct Poly {
 
 constexpr double kU = 0x1p-53;  // unit roundoff
 double gammaUp(int k) { return rnd::div_up(rnd::mul_up(k, kU), rnd::down(1.0 - k * kU)); }
+// gamma_k for the Horner degrees used here, computed once
+double gammaCached(int k) {
+  static const std::vector<double> table = [] {
+    std::vector<double> t(160);
+    for (int i = 0; i < 160; ++i) t[i] = gammaUp(i);
+    return t;
+  }();
+  return k < 160 ? table[k] : gammaUp(k);
+}
 
 // Encloses p(x), x in [0, 1], with Higham's bound |fl(p(x)) - p(x)| <= gamma_2d sum |c_j| x^j
 // (Accuracy and Stability of Numerical Algorithms, 2nd ed., eq. (5.3)) plus underflow.
@@ -51,7 +60,7 @@ Interval evalPoint(const Poly& p, double x) {
     v = v * x + p.c[j];
     a = a * x + std::fabs(p.c[j]);
   }
-  const double g = gammaUp(2 * d + 2);
+  const double g = gammaCached(2 * d + 2);
   double err = rnd::mul_up(g, rnd::mul_up(a, rnd::add_up(1.0, rnd::mul_up(2.0, g))));
   err = rnd::add_up(err, rnd::add_up(p.rad, 4.0 * (d + 1) * std::numeric_limits<double>::denorm_min()));
   return Interval::raw(rnd::down(v - err), rnd::up(v + err));
@@ -466,9 +475,23 @@ struct Propagator {
   }
   double eps2() const { return up(rP * invSqrtPmin); }  // ||X_k - X||_2
   void step() {
-    const IMatrix Y = mulExact(Emid, X);
-    const MatrixXd Xn = midpoints(Y);
-    const double local = up(sqrtPmax * up(up(eE * frobeniusUpper(X)) + radiusNormUpper(Y)));
+    // Xn = fl(E_mid X) with |fl(E_mid X) - E_mid X| <= gamma_{n+1} |E_mid| |X| (entrywise)
+    const Index n = X.rows(), m = X.cols();
+    MatrixXd Xn(n, m);
+    double w2 = 0.0;
+    for (Index c = 0; c < m; ++c)
+      for (Index r = 0; r < n; ++r) {
+        double v = 0.0, w = 0.0;
+        for (Index k = 0; k < n; ++k) {
+          v += Emid(r, k) * X(k, c);
+          w += std::fabs(Emid(r, k)) * std::fabs(X(k, c));
+        }
+        Xn(r, c) = v;
+        w2 += w * w;
+      }
+    const double gw = up(1.0 + gammaCached(static_cast<int>(n) + 2));  // rounding of |E||X| itself
+    const double rounding = up(gammaCached(static_cast<int>(n) + 1) * up(rnd::sqrt_up(up(w2 * gw)) * gw));
+    const double local = up(sqrtPmax * up(up(eE * frobeniusUpper(X)) + rounding));
     rP = up(up(rho * rP) + local);
     X = Xn;
   }
@@ -664,10 +687,10 @@ AhatResult ahatNorm(const StateSpace& G_in, const AhatOptions& opt) {
   for (size_t i = 0; i < dec.blocks.size(); ++i) props[i].init(dec.blocks[i], h0, opt.rel_gap);
 
   std::vector<std::vector<GridData>> grids(dec.blocks.size());
+  std::vector<CellEval> ev(dec.blocks.size());  // reused by every evaluation
   auto evaluate = [&](long k, double a, double b) {
     Cell cell{k, a, b, 0.0, 0.0, -1.0};
     const size_t nb = dec.blocks.size();
-    std::vector<CellEval> ev(nb);
     for (size_t i = 0; i < nb; ++i) ev[i] = blockCell(dec.blocks[i], grids[i][k], a, b);
     Interval I;
     if (nb == 1) {

@@ -282,13 +282,4 @@ VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& 
   return biasForces(m, f, qd, gravity, nominalBodies<S>(m));
 }
 
-// Task coordinates of the tip: position components for x, y, z; for rx, ry, rz the
-// components of the tip's rotation vector are not defined globally, so cstab reports the
-// rows of the rotation-matrix-based angles (roll, pitch, yaw) in double only.
-template <class S> VecX<S> taskPosition(const RobotModel& m, const ChainFrames<S>& f) {
-  VecX<S> x(m.task_rows.size());
-  for (size_t r = 0; r < m.task_rows.size(); ++r) x(r) = m.task_rows[r] < 3 ? f.p_tip(m.task_rows[r]) : S(0.0);
-  return x;
-}
-
 }  // namespace cstab
