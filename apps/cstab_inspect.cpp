@@ -94,7 +94,11 @@ int main(int argc, char** argv) {
       x(r) = row < 3 ? f.p_tip(row) : ypr(5 - row);  // rx = roll = ypr(2), ry = pitch, rz = yaw
     }
     bool in_ws = true;
-    if (p.workspace) in_ws = Workspace(m, *p.workspace, p.path).contains(q);
+    if (p.workspace) {
+      const Workspace w(m, *p.workspace, p.path);
+      w.seeds(1);  // a workspace that no configuration within the limits reaches is an error
+      in_ws = w.contains(q);
+    }
     else {
       for (int i = 0; i < n; ++i)
         if (m.joints[i].limited && (q(i) < m.joints[i].lower || q(i) > m.joints[i].upper)) in_ws = false;

@@ -49,5 +49,21 @@ sed -e "s|../robots|$ROOT/data/robots|" -e 's|joint_limits: .*|joint_limits: [[1
 "$BIN" "$TMP/p6.yaml" --theta 0,0 > /dev/null 2> "$TMP/err"; rc=$?
 check "interval lower > upper exits 2 with line" '[ $rc -eq 2 ] && grep -q "p6.yaml:[0-9]*:[0-9]*: .*lower > upper" "$TMP/err"'
 
+sed -e "s|../robots|$ROOT/data/robots|" -e 's|polygon: .*|polygon: [[0.3, 0.1], [0.6, 0.4]]|' "$P" > "$TMP/p7.yaml"
+"$BIN" "$TMP/p7.yaml" --theta 0,0 > /dev/null 2> "$TMP/err"; rc=$?
+check "polygon with 2 vertices exits 2" '[ $rc -eq 2 ] && grep -q "at least 3 vertices" "$TMP/err"'
+
+sed -e "s|../robots|$ROOT/data/robots|" -e 's|max_joint_speed|max_joint_sped|' "$P" > "$TMP/p8.yaml"
+"$BIN" "$TMP/p8.yaml" --theta 0,0 > /dev/null 2> "$TMP/err"; rc=$?
+check "unknown key exits 2 with line" '[ $rc -eq 2 ] && grep -q "p8.yaml:[0-9]*:[0-9]*: unknown key" "$TMP/err"'
+
+sed -e "s|../robots|$ROOT/data/robots|" -e 's|polygon: .*|polygon: [[2.0, 2.0], [2.5, 2.0], [2.5, 2.5]]|' "$P" > "$TMP/p9.yaml"
+"$BIN" "$TMP/p9.yaml" --theta 0,0 > /dev/null 2> "$TMP/err"; rc=$?
+check "unreachable workspace exits 2" '[ $rc -eq 2 ] && grep -q "reaches" "$TMP/err"'
+
+sed -e "s|../robots|$ROOT/data/robots|" -e 's|base: base_link|base: ground|' "$P" > "$TMP/p10.yaml"
+"$BIN" "$TMP/p10.yaml" --theta 0,0 > /dev/null 2> "$TMP/err"; rc=$?
+check "unknown base exits 2" '[ $rc -eq 2 ] && grep -q "ground" "$TMP/err"'
+
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]
