@@ -51,6 +51,26 @@ double gammaCached(int k) {
   return k < 160 ? table[k] : gammaUp(k);
 }
 
+// out = fl(L R) for column-major L (rows x inner) and R (inner x cols). Returns an upper bound
+// on || |L| |R| ||_F (including the rounding of that bound itself); the caller multiplies it by
+// gamma_{inner+1} to bound || fl(L R) - L R ||_F (Higham, eq. (3.13)).
+double productAbsBound(const double* L, Eigen::Index rows, Eigen::Index inner, const double* R, Eigen::Index cols,
+                       double* out) {
+  double w2 = 0.0;
+  for (Eigen::Index c = 0; c < cols; ++c)
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      double v = 0.0, w = 0.0;
+      for (Eigen::Index k = 0; k < inner; ++k) {
+        v += L[r + rows * k] * R[k + inner * c];
+        w += std::fabs(L[r + rows * k]) * std::fabs(R[k + inner * c]);
+      }
+      out[r + rows * c] = v;
+      w2 += w * w;
+    }
+  const double gw = rnd::up(1.0 + gammaCached(static_cast<int>(inner) + 2));
+  return rnd::up(rnd::sqrt_up(rnd::up(w2 * gw)) * gw);
+}
+
 // Encloses p(x), x in [0, 1], with Higham's bound |fl(p(x)) - p(x)| <= gamma_2d sum |c_j| x^j
 // (Accuracy and Stability of Numerical Algorithms, 2nd ed., eq. (5.3)) plus underflow.
 Interval evalPoint(const Poly& p, double x) {
@@ -478,19 +498,8 @@ struct Propagator {
     // Xn = fl(E_mid X) with |fl(E_mid X) - E_mid X| <= gamma_{n+1} |E_mid| |X| (entrywise)
     const Index n = X.rows(), m = X.cols();
     MatrixXd Xn(n, m);
-    double w2 = 0.0;
-    for (Index c = 0; c < m; ++c)
-      for (Index r = 0; r < n; ++r) {
-        double v = 0.0, w = 0.0;
-        for (Index k = 0; k < n; ++k) {
-          v += Emid(r, k) * X(k, c);
-          w += std::fabs(Emid(r, k)) * std::fabs(X(k, c));
-        }
-        Xn(r, c) = v;
-        w2 += w * w;
-      }
-    const double gw = up(1.0 + gammaCached(static_cast<int>(n) + 2));  // rounding of |E||X| itself
-    const double rounding = up(gammaCached(static_cast<int>(n) + 1) * up(rnd::sqrt_up(up(w2 * gw)) * gw));
+    const double rounding =
+        up(gammaCached(static_cast<int>(n) + 1) * productAbsBound(Emid.data(), n, n, X.data(), m, Xn.data()));
     const double local = up(sqrtPmax * up(up(eE * frobeniusUpper(X)) + rounding));
     rP = up(up(rho * rP) + local);
     X = Xn;
@@ -512,43 +521,20 @@ struct Propagator {
     const Index n = blk.A.rows();
     const double gn = up(gammaUp(static_cast<int>(n) + 1) + 3.0 * kU);
     const double gc = gammaUp(static_cast<int>(n) + 1);
-    const double gw = up(1.0 + gammaUp(static_cast<int>(n) + 2));  // rounding of |L||R| itself
-    std::vector<double> Y(X.data(), X.data() + n * m), Yn(n * m), Bj(n * n);  // column-major
-    const double* A = blk.A.data();
-    const double* C = blk.C.data();
+    std::vector<double> Y(X.data(), X.data() + n * m), Yn(n * m), Bj(n * n), Cy(p * m);  // column-major
     std::vector<IPoly> polys(p * m, IPoly(deg + 1));  // row-major p x m, point coefficients
     double errY = 0.0, delta = 0.0;
     auto emit = [&](int j) {
-      double w2 = 0.0;  // || |C| |Y| ||_F^2
+      const double wF = productAbsBound(blk.C.data(), p, n, Y.data(), m, Cy.data());
       for (Index c = 0; c < m; ++c)
-        for (Index r = 0; r < p; ++r) {
-          double v = 0.0, w = 0.0;
-          for (Index k = 0; k < n; ++k) {
-            v += C[r + p * k] * Y[k + n * c];
-            w += std::fabs(C[r + p * k]) * std::fabs(Y[k + n * c]);
-          }
-          polys[r * m + c][j] = Interval(v);
-          w2 += w * w;
-        }
-      const double wF = up(rnd::sqrt_up(up(w2 * gw)) * gw);
+        for (Index r = 0; r < p; ++r) polys[r * m + c][j] = Interval(Cy[r + p * c]);
       delta = up(delta + up(up(blk.cF * errY) + up(gc * wF)));
     };
     emit(0);
     for (int j = 1; j <= deg; ++j) {
       const double hj = h0 / j;
-      for (Index i = 0; i < n * n; ++i) Bj[i] = A[i] * hj;
-      double w2 = 0.0;  // || |B_j| |Y| ||_F^2
-      for (Index c = 0; c < m; ++c)
-        for (Index r = 0; r < n; ++r) {
-          double v = 0.0, w = 0.0;
-          for (Index k = 0; k < n; ++k) {
-            v += Bj[r + n * k] * Y[k + n * c];
-            w += std::fabs(Bj[r + n * k]) * std::fabs(Y[k + n * c]);
-          }
-          Yn[r + n * c] = v;
-          w2 += w * w;
-        }
-      const double wF = up(rnd::sqrt_up(up(w2 * gw)) * gw);
+      for (Index i = 0; i < n * n; ++i) Bj[i] = blk.A.data()[i] * hj;
+      const double wF = productAbsBound(Bj.data(), n, n, Y.data(), m, Yn.data());
       errY = up(up(up(theta / j) * errY) + up(gn * wF));
       Y.swap(Yn);
       emit(j);
