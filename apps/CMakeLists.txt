@@ -1,6 +1,10 @@
 add_executable(cstab-synth cstab_synth.cpp)
-target_link_libraries(cstab-synth PRIVATE cstab::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(cstab-synth PRIVATE cstab::bounds CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(cstab-synth PRIVATE -Wall -Wextra)
 add_executable(cstab-inspect cstab_inspect.cpp)
 target_link_libraries(cstab-inspect PRIVATE cstab::domain CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(cstab-inspect PRIVATE -Wall -Wextra)
+
+add_executable(cstab-certify cstab_certify.cpp)
+target_link_libraries(cstab-certify PRIVATE cstab::bounds CLI11::CLI11 Threads::Threads)
+target_compile_options(cstab-certify PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 // cstab-synth PROBLEM.yaml [--bounds REPORT.json] [--json OUT]
 // Evaluates the criteria (26)-(43) and synthesises the largest guaranteed H0 (DESIGN §5-§7).
 // Exit codes: 0 analysis completed (whatever the verdict), 2 bad input, 3 numerical failure.
+#include "cstab/bounds/certify_report.hpp"
 #include "cstab/errors.hpp"
 #include "cstab/io/problem.hpp"
 #include "cstab/io/report.hpp"
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 int main(int argc, char** argv) {
   using namespace cstab;
@@ -37,10 +39,20 @@ int main(int argc, char** argv) {
     r.problem = &p;
     r.quantities = p.bounds;
     if (!bounds_path.empty()) mergeBoundsReport(bounds_path, r.quantities);
-    if (r.quantities.empty() && p.robot)
-      throw InputError(problem_path +
-                       ": this version of cstab-synth needs the robot quantities under bounds: (or --bounds REPORT.json); "
-                       "certifying them from the URDF is not implemented yet");
+    if (r.quantities.empty() && p.robot) {
+      // no bounds given: certify them from the URDF (upper ends enter the criteria, so the
+      // H0_max below can only be smaller than the one the true suprema would give)
+      std::cerr << "cstab-synth: no bounds: certifying the robot quantities from " << p.robot->urdf << "\n";
+      const CertificationSetup s = makeCertificationSetup(p);
+      CertifyOptions copt;
+      copt.rel_tol = p.rel_tol;
+      copt.time_limit = p.time_limit;
+      copt.progress = true;
+      const CertificationReport cr = certifyAll(s, copt, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+      std::cerr << certificationTable(cr);
+      r.quantities = toQuantities(cr);
+      r.certified_from_model = true;
+    }
     applyQuantityDefaults(p, r.quantities);
     if (!p.has_controller) throw InputError(problem_path + ": no controller: section; expected controller: {Kp: 100, Kv: 10}");
     if (!p.has_environment)

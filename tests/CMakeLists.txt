@@ -25,8 +25,14 @@ target_include_directories(test_model PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfd
 cstab_test(test_domain test_domain.cpp)
 target_link_libraries(test_domain PRIVATE cstab::domain)
 
+cstab_test(test_bounds test_bounds.cpp)
+target_link_libraries(test_bounds PRIVATE cstab::bounds)
+
 # The command-line contract: exit codes and messages of cstab-synth.
 add_test(NAME cli.cstab_synth
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cstab_synth.sh $<TARGET_FILE:cstab-synth> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.cstab_inspect
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cstab_inspect.sh $<TARGET_FILE:cstab-inspect> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.cstab_certify
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cstab_certify.sh $<TARGET_FILE:cstab-certify>
+                 $<TARGET_FILE:cstab-synth> ${PROJECT_SOURCE_DIR})

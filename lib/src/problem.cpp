@@ -398,11 +398,16 @@ void mergeBoundsReport(const std::string& json_path, Quantities& q) {
     const nlohmann::json& v = it.value();
     const std::string status = v.value("status", "");
     Bracket b;
-    if (!v.contains("lower") || !v["lower"].is_number())
-      throw InputError(json_path + ": quantities." + k + ".lower is missing or not a number");
-    b.lower = v["lower"].get<double>();
+    if (status != "unbounded") {
+      if (!v.contains("lower") || !v["lower"].is_number())
+        throw InputError(json_path + ": quantities." + k + ".lower is missing or not a number");
+      b.lower = v["lower"].get<double>();
+    }
     if (status == "unbounded") {
+      b.lower = std::numeric_limits<double>::infinity();
       b.upper = std::numeric_limits<double>::infinity();
+    } else if (status == "time_limit" && v.contains("upper") && v["upper"].is_null()) {
+      b.upper = std::numeric_limits<double>::infinity();  // no finite bound was reached
     } else {
       if (!v.contains("upper") || !v["upper"].is_number())
         throw InputError(json_path + ": quantities." + k + ".upper is missing or not a number");

@@ -96,6 +96,9 @@ std::string synthesisJson(const SynthesisReport& r) {
   if (!h.reason.empty()) j["H0_max_reason"] = h.reason;
   j["binding"] = r.synthesis.binding.empty() ? json(nullptr) : json(r.synthesis.binding);
   if (!r.synthesis.note.empty()) j["note"] = r.synthesis.note;
+  if (r.certified_from_model)
+    j["quantities_note"] = "certified from the model in this run; criteria use the upper ends, so H0_max can only be smaller "
+                           "than the one the true suprema give";
   j["seconds"] = r.seconds;
   return j.dump(2) + "\n";
 }
@@ -140,6 +143,9 @@ std::string synthesisTable(const SynthesisReport& r) {
     os << "H0_max: " << h0Status(h.status) << " - " << h.reason << "\n";
   bool given = false;
   for (const auto& kv : r.quantities) given = given || kv.second.source == "given";
+  if (r.certified_from_model)
+    os << "Note: the robot quantities were certified from the model; the criteria use their upper ends, so H0_max is\n"
+          "      at most the value the true suprema would give (never larger).\n";
   if (given) os << "Note: bounds given in the problem file are used as they are; a guarantee is only as good as they are.\n";
   if (r.lti.mode == LtiMode::Paper) os << "Note: analysis.lti = paper uses section VII's analytic LTI values; verdicts are not certificates.\n";
   return os.str();

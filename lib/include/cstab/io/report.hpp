@@ -17,6 +17,7 @@ struct SynthesisReport {
   std::vector<CriterionResult> criteria;
   SynthesisResult synthesis;
   double seconds = 0.0;
+  bool certified_from_model = false;      //!< the quantities were certified from the URDF in this run
 };
 
 std::string synthesisJson(const SynthesisReport& r);   // pretty-printed JSON

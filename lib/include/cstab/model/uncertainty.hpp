@@ -12,6 +12,7 @@
 
 #include "cstab/io/problem.hpp"
 #include "cstab/model/algorithms.hpp"
+#include "cstab/numeric/dual.hpp"
 #include "cstab/numeric/interval.hpp"
 
 #include <string>
@@ -28,6 +29,9 @@ inline Interval signOf(const Interval& x) {
   return Interval(-1.0, 1.0);  // both branches: the hull
 }
 template <class S> S signOf(const S& x) { return S(signOf(static_cast<double>(x.value()))); }
+// Interval duals: the hull of the sign with a zero derivative, valid where the sign is constant
+// over the box (the caller falls back to first order where theta_dot may change sign).
+inline IDual signOf(const IDual& x) { return IDual(signOf(x.value())); }
 }  // namespace detail
 
 class UncertainModel {

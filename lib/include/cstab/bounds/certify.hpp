@@ -1,0 +1,100 @@
+// Worst-case robot quantities (DESIGN §3) as brackets
+//   lower  <=  sup over the domain of q  <=  upper.
+//
+// The domain of a quantity is a box of variables z = (theta, theta_dot, pi) restricted to
+// W x V x Pi: theta always; theta_dot for alpha_dC only; pi (the uncertainty box) for alpha_M1,
+// alpha_M2 and alpha_dC when the problem has an uncertainty set.
+//
+// `lower` is the value at a witness z in the domain, found from the seeds of the workspace,
+// the centres of the boxes that the branch-and-bound visits and a local ascent (plain
+// floating point: never a certificate, only a point that attains the value). `upper` is the
+// largest enclosure over the boxes that are not proved outside the domain, from a best-first
+// branch-and-bound. Each quantity is written as a monotone function of lambda_max of a
+// symmetric matrix G(z) (M, -M, J^T J, -J^T J, X^T X, ...), and each box's enclosure of
+// lambda_max(G) is the smaller of
+//   - the rigorous eigenvalue bound of the interval matrix G(box) (first order), and
+//   - a second-order bound: G(z) lies in G(c) + sum_i dG/dz_i(box) (z_i - c_i) (mean value
+//     theorem, derivatives from interval dual numbers), rotated by an exactly orthogonal
+//     Householder matrix whose first column is the floating-point top eigenvector at the
+//     centre; then lambda_max <= (b + m + sqrt((b - m)^2 + 4 e^2)) / 2 with b the (1,1) entry,
+//     e the norm of the rest of the first row and m the eigenvalue bound of the trailing block
+//     (the Schur-complement argument; see docs/bounds.md).
+// Every operation is outward-rounded (numeric/interval.hpp), so `upper` is a proof.
+#pragma once
+
+#include "cstab/domain/workspace.hpp"
+#include "cstab/model/uncertainty.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace cstab {
+
+enum class QuantityKind { AlphaM, AlphaJI, AlphaJ, BetaKin, AlphaM1, AlphaM2, AlphaDC };
+std::string quantityKey(QuantityKind k);
+
+struct BoundsProblem {
+  const Workspace* workspace = nullptr;
+  const UncertainModel* uncertainty = nullptr;  //!< null or empty: the actual robot is the nominal one
+  const RobotModel& robot() const { return workspace->robot(); }
+  bool uncertain() const { return uncertainty && !uncertainty->empty(); }
+};
+
+struct CertifyOptions {
+  double rel_tol = 1e-4;
+  double time_limit = 60.0;     //!< seconds for each quantity
+  long max_boxes = 50000000;
+  bool progress = false;        //!< progress on stderr for runs longer than a second
+  bool second_order = true;     //!< use the second-order enclosure (off: first order only)
+};
+
+namespace testing {
+// Test-only switch: every box enclosure's upper end (upperOverBox) is multiplied by
+// (1 - shrink). A non-zero value breaks the certificate on purpose, so that the test suite can
+// show that it catches a broken enclosure. Never set outside tests.
+void setEnclosureShrink(double shrink);
+}  // namespace testing
+
+// How a quantity's variables z are laid out: theta (n), then theta_dot (nv), then pi (np).
+struct VariableLayout {
+  int n = 0, nv = 0, np = 0;
+  int size() const { return n + nv + np; }
+};
+VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k);
+
+struct QuantityResult {
+  std::string key;
+  double lower = 0.0, upper = 0.0, rel_gap = 0.0;
+  std::string status;              //!< certified, time_limit, unbounded (heuristic for a grid)
+  Eigen::VectorXd witness_theta;   //!< a configuration in W attaining `lower`
+  Eigen::VectorXd witness_theta_dot;  //!< alpha_dC only
+  Eigen::VectorXd witness_params;  //!< pi at the witness (empty without uncertainty)
+  Eigen::VectorXd witness_x;       //!< task coordinates (translational rows) at witness_theta
+  long cells = 0;                  //!< boxes processed
+  double seconds = 0.0;
+  std::string note;
+};
+
+// Value of the quantity at one point z of its layout (double; +inf where alpha_JI is singular).
+double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
+// Is z in W x V x Pi (floating-point test, as for witnesses)?
+bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
+// The initial box of z: joint limits, [-s, s]^n for the speeds, the uncertainty box.
+VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k);
+// Rigorous upper bound of the quantity over a box of z (ignoring W: valid on the whole box).
+// With split_dim, also suggests the variable to bisect (largest width x |dG/dz_i|; -1 if none).
+double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order = true,
+                    int* split_dim = nullptr);
+
+// Certified bracket of the supremum over the quantity's domain. Without uncertainty,
+// alpha_M1 and alpha_dC are exactly 0 (status certified, no cells).
+QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt);
+
+// The paper's method: the largest value on an evenly spaced grid of N points per joint
+// (within the limits, keeping configurations in W; speeds and parameters at the centre of
+// their boxes). Heuristic: `upper` is +inf.
+QuantityResult gridEstimate(const BoundsProblem& p, QuantityKind k, long N);
+
+}  // namespace cstab

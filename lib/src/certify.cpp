@@ -1,0 +1,714 @@
+#include "cstab/bounds/certify.hpp"
+
+#include "cstab/errors.hpp"
+#include "cstab/model/algorithms.hpp"
+#include "cstab/numeric/dual.hpp"
+#include "cstab/numeric/linalg_bounds.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+
+namespace cstab {
+
+namespace {
+std::atomic<double> g_enclosure_shrink{0.0};
+}  // namespace
+void testing::setEnclosureShrink(double shrink) { g_enclosure_shrink = shrink; }
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::vector<int> translationalRows(const RobotModel& m) {
+  std::vector<int> r;
+  for (int row : m.task_rows)
+    if (row < 3) r.push_back(row);
+  return r;
+}
+
+// Each quantity is phi(lambda_max(G(z))) for a symmetric G and a monotone phi:
+enum class Phi {
+  Identity,    // alpha_M = lambda_max(M)
+  InvNeg,      // alpha_M2 = 1 / lambda_min(M) = 1 / -lambda_max(-M)
+  Sqrt,        // alpha_J, beta_Kin, alpha_M1, alpha_dC: sqrt of lambda_max of a Gram matrix
+  InvSqrtNeg,  // alpha_JI = 1 / sqrt(lambda_min(J^T J))
+};
+Phi phiOf(QuantityKind k) {
+  switch (k) {
+    case QuantityKind::AlphaM: return Phi::Identity;
+    case QuantityKind::AlphaM2: return Phi::InvNeg;
+    case QuantityKind::AlphaJI: return Phi::InvSqrtNeg;
+    default: return Phi::Sqrt;
+  }
+}
+// phi applied to an upper bound of lambda_max(G): an upper bound of the quantity.
+double phiUpper(Phi f, double lam) {
+  switch (f) {
+    case Phi::Identity: return lam;
+    case Phi::Sqrt: return rnd::sqrt_up(std::max(0.0, lam));
+    case Phi::InvNeg: return -lam > 0.0 ? rnd::div_up(1.0, -lam) : kInf;
+    case Phi::InvSqrtNeg: {
+      const double s = rnd::sqrt_down(-lam);
+      return s > 0.0 ? rnd::div_up(1.0, s) : kInf;
+    }
+  }
+  return kInf;
+}
+double phiValue(Phi f, double lam) {
+  switch (f) {
+    case Phi::Identity: return lam;
+    case Phi::Sqrt: return std::sqrt(std::max(0.0, lam));
+    case Phi::InvNeg: return -lam > 0.0 ? 1.0 / -lam : kInf;
+    case Phi::InvSqrtNeg: return -lam > 0.0 ? 1.0 / std::sqrt(-lam) : kInf;
+  }
+  return kInf;
+}
+
+template <class S> MatX<S> gram(const MatX<S>& A) {  // A^T A
+  MatX<S> G(A.cols(), A.cols());
+  for (Eigen::Index i = 0; i < A.cols(); ++i)
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      S s = A(0, i) * A(0, j);
+      for (Eigen::Index r = 1; r < A.rows(); ++r) s = s + A(r, i) * A(r, j);
+      G(i, j) = s;
+      G(j, i) = s;
+    }
+  return G;
+}
+
+// A^-1 B for a symmetric positive definite A by Gaussian elimination without pivoting (the
+// pivots of an SPD matrix are positive); in interval arithmetic a pivot that contains 0
+// throws std::domain_error, which the caller turns into "no bound from this box".
+template <class S> MatX<S> solveSpd(MatX<S> A, MatX<S> B) {
+  const Eigen::Index n = A.rows();
+  for (Eigen::Index c = 0; c < n; ++c) {
+    for (Eigen::Index r = c + 1; r < n; ++r) {
+      const S f = A(r, c) / A(c, c);
+      for (Eigen::Index j = c; j < n; ++j) A(r, j) = A(r, j) - f * A(c, j);
+      for (Eigen::Index j = 0; j < B.cols(); ++j) B(r, j) = B(r, j) - f * B(c, j);
+    }
+  }
+  for (Eigen::Index c = n - 1; c >= 0; --c) {
+    for (Eigen::Index j = 0; j < B.cols(); ++j) {
+      S s = B(c, j);
+      for (Eigen::Index k = c + 1; k < n; ++k) s = s - A(c, k) * B(k, j);
+      B(c, j) = s / A(c, c);
+    }
+  }
+  return B;
+}
+
+// Does the quantity stay the same when joint 1 moves? M(theta) never depends on theta_1 (a
+// rotation or translation of the whole chain). J^T J does not when joint 1 is prismatic, or
+// when it is revolute and rotating about its axis maps the selected task rows to themselves:
+// within the translational and within the rotational rows, a selection of one coordinate
+// needs the axis along it, a selection of two needs the axis along the third, and all three or
+// none always do. The axis is checked exactly (interval arithmetic, zero components must be
+// exact zeros), so that dropping theta_1 stays rigorous. Used to remove theta_1 from the
+// enclosures, where it only costs width.
+bool firstJointInvariant(const RobotModel& m, QuantityKind k) {
+  if (m.dof() == 0) return false;
+  if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) return true;
+  if (k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI) return false;
+  const ChainJoint& j = m.joints[0];
+  if (j.kind != JointKind::Revolute) return true;
+  Interval z0[3];
+  for (int r = 0; r < 3; ++r) {
+    z0[r] = Interval(0.0);
+    for (int c = 0; c < 3; ++c) z0[r] += Interval(j.R_origin(r, c)) * Interval(j.axis(c));
+  }
+  auto zero = [&](int r) { return z0[r].lo() == 0.0 && z0[r].hi() == 0.0; };
+  for (int block = 0; block < 2; ++block) {
+    bool sel[3] = {false, false, false};
+    int count = 0;
+    for (int row : m.task_rows)
+      if (row / 3 == block) {
+        sel[row % 3] = true;
+        ++count;
+      }
+    if (count == 0 || count == 3) continue;
+    int along = -1;  // the coordinate the axis must be parallel to
+    for (int r = 0; r < 3; ++r)
+      if (sel[r] == (count == 1)) along = r;
+    for (int r = 0; r < 3; ++r)
+      if (r != along && !zero(r)) return false;
+  }
+  return true;
+}
+
+inline double midOf(double x) { return x; }
+inline double midOf(const Interval& x) { return x.mid(); }
+inline double midOf(const IDual& x) { return x.v.mid(); }
+
+// M and C do not depend on the point about which the spatial quantities are taken (every body
+// position shifted by the same constant vector o gives the same joint-space M and C in exact
+// arithmetic). In interval arithmetic the choice matters a lot: lever arms from the base
+// origin multiply the angle uncertainty, and products like m [p]x^2 cancel. So positions are
+// taken relative to the joint origin (at the box centre, a plain double: any o is valid)
+// that is nearest, mass-weighted, to the bodies' centres of mass.
+template <class S> void shiftToMassCentreJoint(const RobotModel& m, ChainFrames<S>& F) {
+  const int n = m.dof();
+  if (n < 2) return;
+  std::vector<Eigen::Vector3d> p(n), c(n);
+  for (int i = 0; i < n; ++i) {
+    Eigen::Matrix3d R;
+    for (int a = 0; a < 3; ++a) {
+      p[i](a) = midOf(F.p[i](a));
+      for (int b = 0; b < 3; ++b) R(a, b) = midOf(F.R[i](a, b));
+    }
+    c[i] = p[i] + R * m.joints[i].body.com;
+  }
+  int best = 0;
+  double bestv = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < n; ++j) {
+    double v = 0.0;
+    for (int i = 0; i < n; ++i) v += m.joints[i].body.mass * (c[i] - p[j]).squaredNorm();
+    if (v < bestv) {
+      bestv = v;
+      best = j;
+    }
+  }
+  const Eigen::Vector3d o = p[best];
+  for (auto& pi : F.p)
+    for (int a = 0; a < 3; ++a) pi(a) = pi(a) - S(o(a));
+  for (int a = 0; a < 3; ++a) F.p_tip(a) = F.p_tip(a) - S(o(a));
+}
+
+// The symmetric matrix G(z) whose lambda_max gives the quantity (see Phi), generic in S.
+template <class S>
+MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z) {
+  const RobotModel& m = p.robot();
+  VecX<S> q = z.head(L.n);
+  if (firstJointInvariant(m, k)) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
+  auto F = forwardKinematics<S>(m, q);
+  if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC)
+    shiftToMassCentreJoint(m, F);  // exact in real arithmetic: M and C do not depend on the origin
+  auto actualBodies = [&]() {
+    if (L.np == 0) return nominalBodies<S>(m);
+    return p.uncertainty->bodies<S>(m, VecX<S>(z.tail(L.np)));
+  };
+  // nominal minus actual body parameters: M and C are linear in them (for fixed theta and
+  // theta_dot), so M-bar - M_pi and C-bar - C_pi are computed directly, without cancellation
+  auto differenceBodies = [&]() {
+    std::vector<BodyParams<S>> d = nominalBodies<S>(m);
+    const std::vector<BodyParams<S>> a = actualBodies();
+    for (size_t i = 0; i < d.size(); ++i) d[i] = {d[i].m - a[i].m, d[i].h - a[i].h, d[i].I_O - a[i].I_O};
+    return d;
+  };
+  switch (k) {
+    case QuantityKind::AlphaM: return massMatrix(m, F);
+    case QuantityKind::AlphaM2: return MatX<S>(-massMatrix(m, F, actualBodies()));
+    case QuantityKind::AlphaJ: return gram(taskJacobian(m, F));
+    case QuantityKind::AlphaJI: return MatX<S>(-gram(taskJacobian(m, F)));
+    case QuantityKind::BetaKin: {
+      MatX<S> G(1, 1);
+      G(0, 0) = S(0.0);
+      for (int r : translationalRows(m)) G(0, 0) = G(0, 0) + F.p_tip(r) * F.p_tip(r);
+      return G;
+    }
+    case QuantityKind::AlphaM1: {  // X = M_pi^-1 M-bar - I,  (8)
+      // M_pi^-1 M-bar - I = M_pi^-1 (M-bar - M_pi)
+      return gram(solveSpd<S>(massMatrix(m, F, actualBodies()), massMatrix(m, F, differenceBodies())));
+    }
+    case QuantityKind::AlphaDC: {  // C-bar(theta, theta_dot) - C_pi(theta, theta_dot),  (9)
+      const VecX<S> qd = z.segment(L.n, L.nv);
+      const VecX<S> pi = z.tail(L.np);
+      VecX<S> d = biasForces(m, F, qd, m.gravity, differenceBodies());
+      if (L.np) d = d - p.uncertainty->frictionTorque(pi, qd);
+      MatX<S> G(1, 1);
+      G(0, 0) = S(0.0);
+      for (int i = 0; i < L.n; ++i) G(0, 0) = G(0, 0) + d(i) * d(i);
+      return G;
+    }
+  }
+  throw std::logic_error("gMatrix: unknown quantity");
+}
+
+// lambda_max of every symmetric matrix G = Gc + sum_i D_i t_i with t in T (second order; see
+// the header). Gc, D_i are interval matrices; returns +inf if no bound can be formed.
+double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
+  const Eigen::Index n = Gc.rows();
+  if (n == 1) {
+    Interval g = Gc(0, 0);
+    for (size_t i = 0; i < D.size(); ++i) g += D[i](0, 0) * T(i);
+    return g.hi();
+  }
+  Eigen::MatrixXd A = midpoints(Gc);
+  A = 0.5 * (A + A.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
+  if (es.info() != Eigen::Success) return kInf;
+  Eigen::VectorXd v = es.eigenvectors().col(n - 1);
+  v /= v.norm();
+  // Householder H = I - 2 u u^T / (u^T u), u = v + s e1: exactly orthogonal and symmetric for
+  // any non-zero u; its first column is -s v up to rounding of v (which only costs tightness).
+  const double s = v(0) >= 0.0 ? 1.0 : -1.0;
+  Eigen::VectorXd u = v;
+  u(0) += s;
+  VecX<Interval> U(n);
+  Interval uu(0.0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    U(i) = Interval(u(i));
+    uu += sqr(U(i));
+  }
+  const Interval two_over = Interval(2.0) / uu;
+  IMatrix H(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) H(i, j) = Interval(i == j ? 1.0 : 0.0) - two_over * U(i) * U(j);
+  IMatrix B = mul(mul(H, Gc), H);
+  for (size_t i = 0; i < D.size(); ++i) {
+    if (T(i).lo() == 0.0 && T(i).hi() == 0.0) continue;
+    const IMatrix Bi = mul(mul(H, D[i]), H);
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index b = 0; b < n; ++b) B(a, b) += Bi(a, b) * T(i);
+  }
+  const double beta = B(0, 0).hi();
+  Interval e2(0.0);
+  for (Eigen::Index j = 1; j < n; ++j) {
+    const double mg = std::max(B(0, j).mag(), B(j, 0).mag());
+    e2 += sqr(Interval(mg));
+  }
+  const double mu = symmetricEigenvalueBounds(IMatrix(B.bottomRightCorner(n - 1, n - 1))).max_upper;
+  if (!std::isfinite(beta) || !std::isfinite(mu) || !std::isfinite(e2.hi())) return kInf;
+  // lambda_max <= (beta + mu + sqrt((beta - mu)^2 + 4 e^2)) / 2, increasing in beta, mu, e^2
+  const Interval bI(beta), mI(mu);
+  const Interval r = (bI + mI + sqrt_nonneg(sqr(bI - mI) + Interval(4.0) * Interval(e2.hi()))) / Interval(2.0);
+  return r.hi();
+}
+
+bool coulombStraddles(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  if (L.nv == 0 || !p.uncertain()) return false;
+  for (int i = 0; i < L.nv; ++i)
+    if (box(L.n + i).contains_zero()) return true;  // sign(theta_dot) may jump inside the box
+  return false;
+}
+
+Eigen::VectorXd centre(const VecX<Interval>& b) {
+  Eigen::VectorXd c(b.size());
+  for (int i = 0; i < b.size(); ++i) c(i) = b(i).mid();
+  return c;
+}
+
+// det(J) at a point in interval arithmetic (Gaussian elimination, partial pivoting on the
+// midpoints); an interval that contains 0 means "sign unknown".
+Interval detAt(const RobotModel& m, const Eigen::VectorXd& q) {
+  VecX<Interval> Q(q.size());
+  for (int i = 0; i < q.size(); ++i) Q(i) = Interval(q(i));
+  IMatrix A = taskJacobian(m, forwardKinematics<Interval>(m, Q));
+  const Eigen::Index n = A.rows();
+  Interval det(1.0);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    Eigen::Index piv = c;
+    for (Eigen::Index r = c + 1; r < n; ++r)
+      if (std::fabs(A(r, c).mid()) > std::fabs(A(piv, c).mid())) piv = r;
+    if (piv != c) {
+      A.row(c).swap(A.row(piv));
+      det = -det;
+    }
+    if (A(c, c).contains_zero()) return Interval(-kInf, kInf);
+    det = det * A(c, c);
+    for (Eigen::Index r = c + 1; r < n; ++r) {
+      const Interval f = A(r, c) / A(c, c);
+      for (Eigen::Index j = c; j < n; ++j) A(r, j) = A(r, j) - f * A(c, j);
+    }
+  }
+  return det;
+}
+
+// A proof that J is singular somewhere in W near z: two points a, b on a short coordinate
+// segment through z, with the whole segment's box proved inside W and det J of opposite,
+// proved signs at a and b (intermediate value theorem). Returns false when no such pair is
+// found (which proves nothing).
+bool proveSingularNear(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z) {
+  const RobotModel& m = p.robot();
+  for (double h = 1e-9; h <= 1.1e-2; h *= 10.0)
+    for (int i = 0; i < L.n; ++i) {
+      Eigen::VectorXd a = z.head(L.n), b = a;
+      a(i) -= h;
+      b(i) += h;
+      VecX<Interval> box(L.n);
+      for (int j = 0; j < L.n; ++j) box(j) = Interval(std::min(a(j), b(j)), std::max(a(j), b(j)));
+      const Interval da = detAt(m, a), db = detAt(m, b);
+      if (!((da.positive() && db.negative()) || (da.negative() && db.positive()))) continue;
+      if (p.workspace->classify(box) == BoxClass::Inside) return true;
+    }
+  return false;
+}
+
+Eigen::VectorXd taskX(const RobotModel& m, const Eigen::VectorXd& q) {
+  const auto f = forwardKinematics<double>(m, q);
+  const std::vector<int> rows = translationalRows(m);
+  Eigen::VectorXd x(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) x(i) = f.p_tip(rows[i]);
+  return x;
+}
+
+// Proven classification of a z box against W x V x Pi (Pi is the box itself).
+BoxClass classifyZ(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  BoxClass c = p.workspace->classify(VecX<Interval>(box.head(L.n)));
+  if (c == BoxClass::Outside || L.nv == 0) return c;
+  Interval lo2(0.0), hi2(0.0);
+  for (int i = 0; i < L.nv; ++i) {
+    lo2 += sqr(Interval(box(L.n + i).mig()));
+    hi2 += sqr(Interval(box(L.n + i).mag()));
+  }
+  const Interval s2 = sqr(Interval(p.workspace->maxJointSpeed()));
+  if (lo2.lo() > s2.hi()) return BoxClass::Outside;  // every speed in the box is too fast
+  if (hi2.hi() > s2.lo()) return BoxClass::Boundary;
+  return c;
+}
+
+// Heuristic local ascent from a witness, staying in the domain (coordinate steps, shrinking).
+void localAscent(const BoundsProblem& p, QuantityKind k, Eigen::VectorXd& z, double& v) {
+  double step = 1e-2;
+  for (int it = 0; it < 2000 && step > 1e-13; ++it) {
+    bool improved = false;
+    for (int i = 0; i < z.size(); ++i)
+      for (double s : {step, -step}) {
+        Eigen::VectorXd t = z;
+        t(i) += s;
+        if (!inDomain(p, k, t)) continue;
+        const double tv = quantityAt(p, k, t);
+        if (std::isfinite(tv) && tv > v) {
+          v = tv;
+          z = t;
+          improved = true;
+        }
+      }
+    if (!improved) step *= 0.5;
+  }
+}
+
+struct Box {
+  VecX<Interval> b;
+  double upper;
+  int split;  //!< suggested variable to bisect, or -1
+  double size;  //!< sum of the sides scaled to the domain: among equal uppers (+inf), big boxes first
+  bool operator<(const Box& o) const { return upper < o.upper || (upper == o.upper && size < o.size); }
+};
+
+void fillWitness(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z, QuantityResult& r) {
+  r.witness_theta = z.head(L.n);
+  r.witness_theta_dot = z.segment(L.n, L.nv);
+  r.witness_params = z.tail(L.np);
+  r.witness_x = taskX(p.robot(), r.witness_theta);
+}
+}  // namespace
+
+std::string quantityKey(QuantityKind k) {
+  switch (k) {
+    case QuantityKind::AlphaM: return "alpha_M";
+    case QuantityKind::AlphaJI: return "alpha_JI";
+    case QuantityKind::AlphaJ: return "alpha_J";
+    case QuantityKind::BetaKin: return "beta_Kin";
+    case QuantityKind::AlphaM1: return "alpha_M1";
+    case QuantityKind::AlphaM2: return "alpha_M2";
+    case QuantityKind::AlphaDC: return "alpha_dC";
+  }
+  return "?";
+}
+
+VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
+  VariableLayout L;
+  L.n = p.robot().dof();
+  const bool uses_pi = k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC;
+  if (uses_pi && p.uncertain()) L.np = p.uncertainty->dim();
+  if (k == QuantityKind::AlphaDC) L.nv = L.n;
+  return L;
+}
+
+double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z) {
+  const VariableLayout L = layoutOf(p, k);
+  if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) return 0.0;  // by definition
+  const Eigen::MatrixXd G = gMatrix<double>(p, k, L, z);
+  double lam;
+  if (G.rows() == 1) {
+    lam = G(0, 0);
+  } else {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(G, Eigen::EigenvaluesOnly);
+    lam = es.eigenvalues().maxCoeff();
+  }
+  return phiValue(phiOf(k), lam);
+}
+
+bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z) {
+  const VariableLayout L = layoutOf(p, k);
+  if (!p.workspace->contains(z.head(L.n))) return false;
+  if (L.nv && z.segment(L.n, L.nv).norm() > p.workspace->maxJointSpeed()) return false;
+  if (L.np) {
+    const VecX<Interval> P = p.uncertainty->box();
+    for (int i = 0; i < L.np; ++i)
+      if (!P(i).contains(z(L.n + L.nv + i))) return false;
+  }
+  return true;
+}
+
+VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k) {
+  const VariableLayout L = layoutOf(p, k);
+  VecX<Interval> b(L.size());
+  b.head(L.n) = p.workspace->limitBox();
+  const double s = p.workspace->maxJointSpeed();
+  for (int i = 0; i < L.nv; ++i) b(L.n + i) = Interval(-s, s);
+  if (L.np) {
+    b.tail(L.np) = p.uncertainty->box();
+    if (k != QuantityKind::AlphaDC)  // friction does not enter M: fix it, so that nobody splits it
+      for (int i = 0; i < L.np; ++i) {
+        const std::string& nm = p.uncertainty->names()[i];
+        const auto ends = [&](const std::string& suf) {
+          return nm.size() >= suf.size() && nm.compare(nm.size() - suf.size(), suf.size(), suf) == 0;
+        };
+        if (ends(".viscous") || ends(".coulomb")) b(L.n + L.nv + i) = Interval(b(L.n + L.nv + i).lo());
+      }
+  }
+  return b;
+}
+
+double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order,
+                    int* split_dim) {
+  if (split_dim) *split_dim = -1;
+  const VariableLayout L = layoutOf(p, k);
+  const int N = L.size();
+  if (N > kMaxDual) second_order = false;
+  if (coulombStraddles(p, L, box)) second_order = false;
+  double lam = kInf;
+  try {
+    if (!second_order) {
+      lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box)).max_upper;
+    } else {
+      VecX<IDual> Z(N);
+      for (int i = 0; i < N; ++i) Z(i) = IDual::variable(box(i), i, N);
+      const MatX<IDual> GD = gMatrix<IDual>(p, k, L, Z);
+      const Eigen::Index n = GD.rows();
+      IMatrix Gbox(n, n);
+      std::vector<IMatrix> D(N, IMatrix(n, n));
+      for (Eigen::Index a = 0; a < n; ++a)
+        for (Eigen::Index b = 0; b < n; ++b) {
+          Gbox(a, b) = GD(a, b).v;
+          for (int i = 0; i < N; ++i) D[i](a, b) = GD(a, b).deriv(i);
+        }
+      lam = n == 1 ? Gbox(0, 0).hi() : symmetricEigenvalueBounds(Gbox).max_upper;
+      if (split_dim) {  // the variable whose uncertainty smears G the most (width x |dG/dz_i|)
+        double smax = -1.0;
+        for (int i = 0; i < N; ++i) {
+          if (box(i).lo() == box(i).hi()) continue;  // a fixed variable
+          double g = 0.0;
+          for (Eigen::Index a = 0; a < n; ++a)
+            for (Eigen::Index b = 0; b < n; ++b) g = std::max(g, D[i](a, b).mag());
+          const double sm = g * box(i).width();
+          if (sm > smax) {
+            smax = sm;
+            *split_dim = i;
+          }
+        }
+      }
+      const Eigen::VectorXd c = centre(box);
+      VecX<Interval> C(N), T(N);
+      for (int i = 0; i < N; ++i) {
+        C(i) = Interval(c(i));
+        T(i) = box(i) - C(i);
+      }
+      const IMatrix Gc = gMatrix<Interval>(p, k, L, C);
+      lam = std::min(lam, lambdaMaxSecondOrder(Gc, D, T));
+    }
+  } catch (const std::domain_error&) {
+    // an interval pivot or divisor contained 0 somewhere: keep whatever bound was formed
+    if (second_order && !std::isfinite(lam)) {
+      try {
+        lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box)).max_upper;
+      } catch (const std::domain_error&) {
+        lam = kInf;
+      }
+    }
+  }
+  if (std::isnan(lam)) lam = kInf;
+  const double u = phiUpper(phiOf(k), lam);
+  const double shrink = g_enclosure_shrink.load(std::memory_order_relaxed);
+  return (shrink != 0.0 && std::isfinite(u)) ? u * (1.0 - shrink) : u;  // test-only breakage
+}
+
+QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt) {
+  const auto t0 = Clock::now();
+  const VariableLayout L = layoutOf(p, k);
+  QuantityResult res;
+  res.key = quantityKey(k);
+  if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) {
+    res.status = "certified";  // the actual robot is the nominal one: M1 = 0, dC = 0 exactly
+    res.note = "no uncertainty set: the actual robot is the nominal one";
+    const std::vector<Eigen::VectorXd> s = p.workspace->seeds(1);
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(L.size());
+    z.head(L.n) = s.front();
+    fillWitness(p, L, z, res);
+    res.seconds = since(t0);
+    return res;
+  }
+  double best = -kInf;
+  Eigen::VectorXd witness;
+  auto consider = [&](const Eigen::VectorXd& z) {
+    if (!inDomain(p, k, z)) return;
+    const double v = quantityAt(p, k, z);
+    if (!std::isfinite(v)) return;  // a floating-point singular J proves nothing: the boxes decide
+    if (v > best || witness.size() == 0) {
+      best = v;
+      witness = z;
+    }
+  };
+  const VecX<Interval> D0 = domainBox(p, k);
+  std::priority_queue<Box> heap;
+  auto push = [&](const VecX<Interval>& b) {
+    const BoxClass cls = classifyZ(p, L, b);
+    if (cls == BoxClass::Outside) return;
+    consider(centre(b));
+    int split = -1;
+    double u = upperOverBox(p, k, b, opt.second_order, &split);
+    if (std::isfinite(u) && u <= best) return;  // cannot hold a larger value than the witness
+    // boxes on the boundary of W are split on their widest side, so that classification resolves
+    double size = 0.0;
+    for (int i = 0; i < b.size(); ++i) size += b(i).width() / std::max(D0(i).width(), 1e-300);
+    heap.push(Box{b, u, cls == BoxClass::Inside ? split : -1, size});
+  };
+  for (const Eigen::VectorXd& s : p.workspace->seeds(8)) {  // throws when W is empty
+    Eigen::VectorXd z = centre(D0);
+    z.head(L.n) = s;
+    consider(z);
+  }
+  if (witness.size()) localAscent(p, k, witness, best);
+  bool unbounded = false;
+  auto trySingular = [&]() {
+    if (k == QuantityKind::AlphaJI && witness.size() && !unbounded && proveSingularNear(p, L, witness)) unbounded = true;
+  };
+  trySingular();
+  if (!unbounded) push(D0);
+  double last_progress = 0.0;
+  long cells = 1;
+  double best_at_last_try = best;
+  res.status = "certified";
+  while (!heap.empty()) {
+    const double U = heap.top().upper;
+    if (best > 0.0 && std::isfinite(U) && (U - best) <= opt.rel_tol * U) break;
+    if (best == 0.0 && U <= 0.0) break;
+    if (since(t0) > opt.time_limit || cells >= opt.max_boxes) {
+      res.status = "time_limit";
+      break;
+    }
+    if (k == QuantityKind::AlphaJI && !std::isfinite(U) && best > 10.0 * best_at_last_try) {
+      best_at_last_try = best;  // the witness moved towards a singularity: try to prove one
+      localAscent(p, k, witness, best);
+      trySingular();
+      if (unbounded) break;
+    }
+    Box top = heap.top();
+    heap.pop();
+    // alpha_JI: a sign change of det J between two opposite corners of a box inside W proves a
+    // singular configuration in W (intermediate value theorem on the segment between them)
+    if (k == QuantityKind::AlphaJI && !std::isfinite(top.upper) && classifyZ(p, L, top.b) == BoxClass::Inside) {
+      Eigen::VectorXd lo(L.n), hi(L.n);
+      for (int i = 0; i < L.n; ++i) {
+        lo(i) = top.b(i).lo();
+        hi(i) = top.b(i).hi();
+      }
+      const Interval d0 = detAt(p.robot(), lo), d1 = detAt(p.robot(), hi);
+      if ((d0.positive() && d1.negative()) || (d0.negative() && d1.positive())) {
+        unbounded = true;
+        witness = centre(top.b);
+        break;
+      }
+    }
+    // split the widest side, widths of speeds and parameters scaled to those of the angles
+    int dim = top.split;
+    const bool widest = dim < 0;
+    double wmax = -1.0;
+    for (int i = 0; i < top.b.size() && widest; ++i) {
+      if (top.b(i).lo() == top.b(i).hi()) continue;  // a fixed variable
+      const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
+      if (w > wmax) {
+        wmax = w;
+        dim = i;
+      }
+    }
+    if (dim < 0) dim = 0;
+    const double mid = top.b(dim).mid();
+    if (!(mid > top.b(dim).lo() && mid < top.b(dim).hi())) {  // cannot split further
+      res.status = "time_limit";
+      res.note = "a box reached the floating-point resolution";
+      heap.push(top);
+      break;
+    }
+    VecX<Interval> a = top.b, b = top.b;
+    a(dim) = Interval(top.b(dim).lo(), mid);
+    b(dim) = Interval(mid, top.b(dim).hi());
+    push(a);
+    push(b);
+    cells += 2;
+    if (opt.progress && since(t0) - last_progress > 1.0) {
+      last_progress = since(t0);
+      std::fprintf(stderr, "  %s: %ld boxes, bracket [%.9g, %.9g], %.1f s\n", res.key.c_str(), cells, best,
+                   heap.empty() ? best : heap.top().upper, last_progress);
+    }
+  }
+  if (witness.size() == 0)
+    throw InputError("no configuration of the workspace was found for " + res.key + "; expected a reachable W");
+  if (!unbounded) localAscent(p, k, witness, best);
+  fillWitness(p, L, witness, res);
+  res.cells = cells;
+  res.lower = best;
+  if (unbounded) {
+    res.status = "unbounded";
+    res.lower = kInf;
+    res.upper = kInf;
+    res.rel_gap = kInf;
+    res.note = "det J changes sign between two points of a segment proved inside W: a singular configuration lies in W (witness: the most singular point found)";
+  } else {
+    res.upper = heap.empty() ? best : std::max(best, heap.top().upper);
+    if (res.upper == 0.0 && res.lower == 0.0)
+      res.rel_gap = 0.0;
+    else
+      res.rel_gap = (res.upper > 0.0 && std::isfinite(res.upper)) ? (res.upper - res.lower) / res.upper : kInf;
+    if (!std::isfinite(res.upper)) res.note = "no finite upper bound was reached within the limits";
+  }
+  res.seconds = since(t0);
+  return res;
+}
+
+QuantityResult gridEstimate(const BoundsProblem& p, QuantityKind k, long N) {
+  const auto t0 = Clock::now();
+  const VariableLayout L = layoutOf(p, k);
+  const VecX<Interval> D0 = domainBox(p, k);
+  long total = 1;
+  for (int i = 0; i < L.n; ++i) total *= N;
+  QuantityResult res;
+  res.key = quantityKey(k);
+  res.status = "heuristic";
+  double best = -kInf;
+  Eigen::VectorXd z = centre(D0), bestz;
+  for (long idx = 0; idx < total; ++idx) {
+    long r = idx;
+    for (int i = 0; i < L.n; ++i) {
+      const long j = r % N;
+      r /= N;
+      z(i) = N == 1 ? D0(i).mid() : D0(i).lo() + (D0(i).hi() - D0(i).lo()) * static_cast<double>(j) / (N - 1);
+    }
+    if (!inDomain(p, k, z)) continue;
+    ++res.cells;
+    const double v = quantityAt(p, k, z);
+    if (v > best) {
+      best = v;
+      bestz = z;
+    }
+  }
+  res.lower = best;
+  res.upper = kInf;  // a grid proves nothing about the supremum
+  if (bestz.size()) fillWitness(p, L, bestz, res);
+  res.seconds = since(t0);
+  return res;
+}
+
+}  // namespace cstab

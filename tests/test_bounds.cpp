@@ -1,0 +1,275 @@
+// Certified brackets against dense sampling, closed forms, the paper's grid, and a broken
+// enclosure that the sampling must catch.
+#include "cstab/bounds/certify.hpp"
+#include "cstab/errors.hpp"
+#include "cstab/model/model_problem.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <cmath>
+#include <random>
+
+using namespace cstab;
+
+namespace {
+struct Setup {
+  Problem p;
+  RobotModel m;
+  Workspace w;
+  UncertainModel u;
+  BoundsProblem bp;
+  explicit Setup(const std::string& path)
+      : p(loadProblem(path)), m(loadProblemRobot(p)), w(m, p.workspace.value_or(WorkspaceSpec{}), p.path) {
+    if (p.has_uncertainty) u = UncertainModel(m, p.uncertainty, p.path);
+    bp.workspace = &w;
+    bp.uncertainty = &u;
+  }
+};
+// `count` random configurations of W (rejection sampling in the joint limits).
+std::vector<Eigen::VectorXd> sampleW(const Workspace& w, long count, unsigned seed) {
+  std::mt19937 rng(seed);
+  const VecX<Interval> lim = w.limitBox();
+  std::vector<std::uniform_real_distribution<double>> u;
+  for (int i = 0; i < lim.size(); ++i) u.emplace_back(lim(i).lo(), lim(i).hi());
+  std::vector<Eigen::VectorXd> out;
+  Eigen::VectorXd q(lim.size());
+  for (long t = 0; static_cast<long>(out.size()) < count && t < 1000 * count; ++t) {
+    for (int i = 0; i < lim.size(); ++i) q(i) = u[i](rng);
+    if (w.contains(q)) out.push_back(q);
+  }
+  return out;
+}
+// Largest value of the quantity over random points of its domain W x V x Pi: the given
+// configurations of W, speeds uniform in the ball V, parameters uniform in the box Pi.
+double denseMax(const BoundsProblem& bp, QuantityKind k, const std::vector<Eigen::VectorXd>& thetas, unsigned seed,
+                Eigen::VectorXd* arg = nullptr) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const VariableLayout L = layoutOf(bp, k);
+  const VecX<Interval> D = domainBox(bp, k);
+  const double s = bp.workspace->maxJointSpeed();
+  double best = 0.0;
+  Eigen::VectorXd z(L.size());
+  for (const Eigen::VectorXd& q : thetas) {
+    z.head(L.n) = q;
+    if (L.nv) {
+      Eigen::VectorXd d(L.nv);
+      for (int i = 0; i < L.nv; ++i) d(i) = g(rng);
+      z.segment(L.n, L.nv) = d / d.norm() * s * std::pow(u01(rng), 1.0 / L.nv);
+    }
+    for (int i = L.n + L.nv; i < L.size(); ++i) z(i) = D(i).lo() + (D(i).hi() - D(i).lo()) * u01(rng);
+    if (!inDomain(bp, k, z)) continue;
+    const double v = quantityAt(bp, k, z);
+    if (v > best) {
+      best = v;
+      if (arg) *arg = z;
+    }
+  }
+  return best;
+}
+double denseMax(const BoundsProblem& bp, QuantityKind k, long count, unsigned seed) {
+  return denseMax(bp, k, sampleW(*bp.workspace, count, seed), seed);
+}
+Eigen::VectorXd witnessZ(const QuantityResult& r) {
+  Eigen::VectorXd z(r.witness_theta.size() + r.witness_theta_dot.size() + r.witness_params.size());
+  z << r.witness_theta, r.witness_theta_dot, r.witness_params;
+  return z;
+}
+const std::vector<QuantityKind> kAll = {QuantityKind::AlphaM,  QuantityKind::AlphaJI, QuantityKind::AlphaJ,
+                                        QuantityKind::BetaKin, QuantityKind::AlphaM1, QuantityKind::AlphaM2,
+                                        QuantityKind::AlphaDC};
+}  // namespace
+
+// Every bundled problem: each quantity's bracket holds 10^5 random points of its domain, the
+// witness lies in the domain and attains `lower`. Big robots get short time limits (their
+// brackets are then wider, status time_limit, and must still hold every sample).
+TEST_CASE("bundled problems: 10^5 random points of W x V x Pi never exceed upper", "[bounds][soundness]") {
+  struct Case {
+    const char* path;
+    double rel_tol, time_limit;
+    long samples;
+  };
+  const std::vector<Case> cases = {{"data/problems/planar2r.yaml", 1e-6, 10, 100000},
+                                   {"data/problems/minnesota2.yaml", 1e-6, 10, 100000},
+                                   {"data/problems/elbow3.yaml", 1e-4, 3, 100000},
+                                   {"data/problems/puma560.yaml", 1e-3, 1, 100000},
+                                   {"data/problems/panda.yaml", 1e-3, 1, 100000}};
+  for (const Case& c : cases) {
+    const Setup s(c.path);
+    CertifyOptions opt;
+    opt.rel_tol = c.rel_tol;
+    opt.time_limit = c.time_limit;
+    const std::vector<Eigen::VectorXd> thetas = sampleW(s.w, c.samples, 7);
+    REQUIRE(static_cast<long>(thetas.size()) == c.samples);
+    for (QuantityKind k : kAll) {
+      const QuantityResult r = certifyQuantity(s.bp, k, opt);
+      INFO(c.path << " " << r.key << " [" << r.lower << ", " << r.upper << "] " << r.status << " cells " << r.cells);
+      if (r.status == "unbounded") {  // proved; the witness is near the singular configuration
+        CHECK(s.w.contains(r.witness_theta));
+        continue;
+      }
+      CHECK(inDomain(s.bp, k, witnessZ(r)));
+      CHECK(quantityAt(s.bp, k, witnessZ(r)) == Approx(r.lower).epsilon(1e-12));
+      CHECK(r.lower <= r.upper);
+      Eigen::VectorXd arg;
+      const double d = denseMax(s.bp, k, thetas, 7, &arg);
+      INFO("dense max " << d << " at " << arg.transpose());
+      CHECK(d <= r.upper);
+      if (r.status == "certified") CHECK(r.rel_gap <= c.rel_tol);
+    }
+  }
+}
+
+TEST_CASE("the planar problems close every bracket to 1e-6", "[bounds][tightness]") {
+  for (const char* path : {"data/problems/planar2r.yaml", "data/problems/minnesota2.yaml"}) {
+    const Setup s(path);
+    CertifyOptions opt;
+    opt.rel_tol = 1e-6;
+    opt.time_limit = 10;
+    for (QuantityKind k : kAll) {
+      const QuantityResult r = certifyQuantity(s.bp, k, opt);
+      INFO(path << " " << r.key << " [" << r.lower << ", " << r.upper << "] " << r.status);
+      CHECK(r.status == "certified");
+      CHECK(r.rel_gap <= 1e-6);
+    }
+  }
+}
+
+// The enclosure itself, box by box: random sub-boxes of the domain (sides from 1e-4 to 1 of
+// the domain's), random points in each; no point may exceed the box's upper bound. With the
+// test-only shrink the same check must fail.
+bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, double max_exp = 0.0, double min_exp = -4.0) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const VecX<Interval> D = domainBox(bp, k);
+  for (int t = 0; t < 60; ++t) {
+    const double scale = std::pow(10.0, max_exp + (min_exp - max_exp) * u01(rng));
+    VecX<Interval> b(D.size());
+    for (int i = 0; i < D.size(); ++i) {
+      const double side = D(i).hi() - D(i).lo(), w = side * scale, lo = D(i).lo() + (side - w) * u01(rng);
+      b(i) = Interval(lo, std::max(lo, std::min(D(i).hi(), lo + w)));
+    }
+    const double up = upperOverBox(bp, k, b);
+    for (int j = 0; j < 50; ++j) {
+      Eigen::VectorXd z(D.size());
+      for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
+      if (j == 0)
+        for (int i = 0; i < D.size(); ++i) z(i) = b(i).mid();
+      const double v = quantityAt(bp, k, z);
+      if (std::isfinite(v) && v > up) return false;
+    }
+  }
+  return true;
+}
+
+TEST_CASE("box enclosures hold random points of their boxes; a shrunk enclosure is caught", "[bounds][soundness][broken]") {
+  for (const char* path : {"data/problems/planar2r.yaml", "data/problems/elbow3.yaml", "data/problems/puma560.yaml"}) {
+    const Setup s(path);
+    for (QuantityKind k : kAll) {
+      if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !s.bp.uncertain()) continue;
+      INFO(path << " " << quantityKey(k));
+      CHECK(enclosuresHold(s.bp, k, 11));
+      CHECK(enclosuresHold(s.bp, k, 12, -3.0, -7.0));
+      testing::setEnclosureShrink(0.01);  // 1 % too small: some (small, tight) box must show it
+      CHECK_FALSE(enclosuresHold(s.bp, k, 12, -3.0, -7.0));
+      testing::setEnclosureShrink(0.0);
+    }
+  }
+}
+
+TEST_CASE("planar 2R, joint limits only: the brackets hold the closed forms", "[bounds][closed-form]") {
+  // sigma_min(J) and sigma_max(M) depend on q2 only; over q2 in [0.05, 3.09] the worst
+  // sigma_max(J^-1) is at q2 = 0.05 (det J = l1 l2 sin q2) and the largest lambda_max(M) at the
+  // most stretched elbow q2 = 0.05 as well (M11 decreases in q2 on [0, pi]).
+  const std::string path = "/tmp/cstab-test-2r-limits.yaml";
+  {
+    std::ofstream f(path);
+    f << "robot: {urdf: " << std::filesystem::current_path().string()
+      << "/data/robots/planar2r.urdf, base: base_link, tip: tool, task_space: [x, y]}\n"
+         "workspace: {joint_limits: [[-1.0, 1.0], [0.05, 3.09]]}\n";
+  }
+  const Setup s(path);
+  CertifyOptions opt;
+  opt.rel_tol = 1e-6;
+  const double l1 = 0.5, l2 = 0.4, m2 = 1.5, c1 = 0.25, c2 = 0.2, m1 = 2.0;
+  const double I1 = m1 * l1 * l1 / 12, I2 = m2 * l2 * l2 / 12;
+  auto closedM = [&](double q2) {
+    const double a = I1 + I2 + m1 * c1 * c1 + m2 * (l1 * l1 + c2 * c2 + 2 * l1 * c2 * std::cos(q2));
+    const double b = I2 + m2 * (c2 * c2 + l1 * c2 * std::cos(q2)), c = I2 + m2 * c2 * c2;
+    return 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+  };
+  auto closedJI = [&](double q2) {
+    const double a = l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(q2), b = l2 * l2 + l1 * l2 * std::cos(q2), c = l2 * l2;
+    const double lmin = 0.5 * (a + c) - std::sqrt(0.25 * (a - c) * (a - c) + b * b);  // of J^T J
+    return 1.0 / std::sqrt(lmin);
+  };
+  const QuantityResult rM = certifyQuantity(s.bp, QuantityKind::AlphaM, opt);
+  INFO("alpha_M [" << rM.lower << ", " << rM.upper << "] closed form " << closedM(0.05));
+  CHECK(rM.lower <= closedM(0.05) * (1 + 1e-12));
+  CHECK(closedM(0.05) <= rM.upper);
+  const QuantityResult rJ = certifyQuantity(s.bp, QuantityKind::AlphaJI, opt);
+  INFO("alpha_JI [" << rJ.lower << ", " << rJ.upper << "] closed form " << closedJI(0.05));
+  CHECK(rJ.lower <= closedJI(0.05) * (1 + 1e-12));
+  CHECK(closedJI(0.05) <= rJ.upper);
+  CHECK(rJ.rel_gap <= 1e-6);
+}
+
+TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
+  const Setup s("data/problems/minnesota2.yaml");
+  CertifyOptions opt;
+  opt.rel_tol = 1e-6;
+  const QuantityResult r = certifyQuantity(s.bp, QuantityKind::AlphaJI, opt);
+  for (long N : {30L, 300L}) {
+    const QuantityResult g = gridEstimate(s.bp, QuantityKind::AlphaJI, N);
+    INFO("grid " << N << ": " << g.lower << " certified [" << r.lower << ", " << r.upper << "]");
+    CHECK(g.lower <= r.upper);
+    CHECK(g.status == "heuristic");
+  }
+  CHECK(r.rel_gap <= 1e-6);
+  CHECK(gridEstimate(s.bp, QuantityKind::AlphaJI, 30).lower < 0.95 * r.lower);  // 30 x 30 misses by > 5 %
+}
+
+TEST_CASE("a deliberately broken enclosure makes the certification wrong, and sampling sees it", "[bounds][broken]") {
+  // With every box's upper end 20 % too small the branch-and-bound prunes the boxes that hold
+  // the supremum of the L-shaped region before it looks inside them; its witness then stays
+  // below the true supremum, and so does its `upper`: 10^5 samples must expose it.
+  const Setup s("data/problems/planar2r.yaml");
+  CertifyOptions opt;
+  opt.rel_tol = 1e-4;
+  testing::setEnclosureShrink(0.2);
+  const QuantityResult r = certifyQuantity(s.bp, QuantityKind::AlphaJI, opt);
+  testing::setEnclosureShrink(0.0);
+  const double d = denseMax(s.bp, QuantityKind::AlphaJI, 100000, 7);
+  INFO("broken [" << r.lower << ", " << r.upper << "], dense max " << d);
+  CHECK(d > r.upper);
+}
+
+TEST_CASE("a singular configuration inside W makes alpha_JI unbounded, with a witness", "[bounds][unbounded]") {
+  const std::string path = "/tmp/cstab-test-2r-singular.yaml";
+  {
+    std::ofstream f(path);
+    f << "robot: {urdf: " << std::filesystem::current_path().string()
+      << "/data/robots/planar2r.urdf, base: base_link, tip: tool, task_space: [x, y]}\n"
+         "workspace: {joint_limits: [[-0.5, 0.5], [-0.3, 0.4]]}\n";  // q2 = 0 (stretched) inside
+  }
+  const Setup s(path);
+  CertifyOptions opt;
+  opt.time_limit = 10;
+  const QuantityResult r = certifyQuantity(s.bp, QuantityKind::AlphaJI, opt);
+  CHECK(r.status == "unbounded");
+  CHECK(s.w.contains(r.witness_theta));
+}
+
+TEST_CASE("a spatial arm whose contact region reaches the stretched-out arm: alpha_JI unbounded", "[bounds][unbounded]") {
+  const Setup s("tests/data/elbow3-singular.yaml");
+  CertifyOptions opt;
+  opt.time_limit = 10;
+  const QuantityResult r = certifyQuantity(s.bp, QuantityKind::AlphaJI, opt);
+  CHECK(r.status == "unbounded");
+  CHECK(s.w.contains(r.witness_theta));
+  CHECK(quantityAt(s.bp, QuantityKind::AlphaJI, r.witness_theta) > 1e6);  // the witness is nearly singular
+}
