@@ -1,4 +1,5 @@
 #include "cstab/bounds/certify.hpp"
+#include "cstab/bounds/search.hpp"
 
 #include "cstab/errors.hpp"
 #include "cstab/model/algorithms.hpp"
@@ -184,12 +185,31 @@ template <class S> void shiftToMassCentreJoint(const RobotModel& m, ChainFrames<
   for (int a = 0; a < 3; ++a) F.p_tip(a) = F.p_tip(a) - S(o(a));
 }
 
+// Does the quantity stay the same when the last joint moves? The tip position and the task
+// Jacobian do not when the last joint is revolute and the tip lies on its axis (then neither
+// p_tip nor any joint axis moves with it): checked exactly, as above.
+bool lastJointInvariant(const RobotModel& m, QuantityKind k) {
+  if (m.dof() < 2) return false;
+  if (k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI && k != QuantityKind::BetaKin) return false;
+  const ChainJoint& j = m.joints[m.dof() - 1];
+  if (j.kind != JointKind::Revolute) return false;
+  const Eigen::Vector3d& a = j.axis;
+  const Eigen::Vector3d& t = m.p_tip;  // the tip in the last body's frame
+  // a x t == 0 exactly: every product pair must agree to the bit, with no rounding
+  for (int r = 0; r < 3; ++r) {
+    const Interval c = Interval(a((r + 1) % 3)) * Interval(t((r + 2) % 3)) - Interval(a((r + 2) % 3)) * Interval(t((r + 1) % 3));
+    if (!(c.lo() == 0.0 && c.hi() == 0.0)) return false;
+  }
+  return true;
+}
+
 // The symmetric matrix G(z) whose lambda_max gives the quantity (see Phi), generic in S.
 template <class S>
 MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z) {
   const RobotModel& m = p.robot();
   VecX<S> q = z.head(L.n);
   if (firstJointInvariant(m, k)) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
+  if (lastJointInvariant(m, k)) q(L.n - 1) = S(0.0);  // nor, here, on theta_n
   auto F = forwardKinematics<S>(m, q);
   if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC)
     shiftToMassCentreJoint(m, F);  // exact in real arithmetic: M and C do not depend on the origin
@@ -579,6 +599,17 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     Eigen::VectorXd z = centre(D0);
     z.head(L.n) = s;
     consider(z);
+  }
+  {  // global search (NLopt): a good witness early prunes more boxes
+    SearchOptions so;
+    so.time_limit = std::min(1.0, 0.05 * opt.time_limit);
+    so.seeds = 8;
+    const QuantityResult g = globalSearch(p, k, so);
+    if (g.witness_theta.size()) {
+      Eigen::VectorXd z(L.size());
+      z << g.witness_theta, g.witness_theta_dot, g.witness_params;
+      consider(z);
+    }
   }
   if (witness.size()) localAscent(p, k, witness, best);
   bool unbounded = false;
