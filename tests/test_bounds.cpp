@@ -4,6 +4,9 @@
 #include "cstab/errors.hpp"
 #include "cstab/model/model_problem.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -233,19 +236,20 @@ TEST_CASE("the paper's grid under-estimates; the certified bracket contains ever
   CHECK(gridEstimate(s.bp, QuantityKind::AlphaJI, 30).lower < 0.95 * r.lower);  // 30 x 30 misses by > 5 %
 }
 
-TEST_CASE("a deliberately broken enclosure makes the certification wrong, and sampling sees it", "[bounds][broken]") {
-  // With every box's upper end 20 % too small the branch-and-bound prunes the boxes that hold
-  // the supremum of the L-shaped region before it looks inside them; its witness then stays
-  // below the true supremum, and so does its `upper`: 10^5 samples must expose it.
-  const Setup s("data/problems/planar2r.yaml");
-  CertifyOptions opt;
-  opt.rel_tol = 1e-4;
-  testing::setEnclosureShrink(0.2);
-  const QuantityResult r = certifyQuantity(s.bp, QuantityKind::AlphaJI, opt);
-  testing::setEnclosureShrink(0.0);
-  const double d = denseMax(s.bp, QuantityKind::AlphaJI, 100000, 7);
-  INFO("broken [" << r.lower << ", " << r.upper << "], dense max " << d);
-  CHECK(d > r.upper);
+TEST_CASE("a deliberately broken enclosure is refused by the branch-and-bound's self-check", "[bounds][broken]") {
+  // Every box's enclosure must hold the value at the box's centre; with every upper end 1 %
+  // too small some box fails that and certification stops with a numerical failure instead
+  // of printing a wrong certificate.
+  for (QuantityKind k : {QuantityKind::AlphaM, QuantityKind::AlphaJI, QuantityKind::AlphaJ, QuantityKind::BetaKin,
+                         QuantityKind::AlphaM2}) {
+    const Setup s("data/problems/planar2r.yaml");
+    CertifyOptions opt;
+    opt.rel_tol = 1e-6;
+    CHECK_NOTHROW(certifyQuantity(s.bp, k, opt));
+    testing::setEnclosureShrink(0.01);
+    CHECK_THROWS_AS(certifyQuantity(s.bp, k, opt), NumericalError);
+    testing::setEnclosureShrink(0.0);
+  }
 }
 
 TEST_CASE("a singular configuration inside W makes alpha_JI unbounded, with a witness", "[bounds][unbounded]") {
@@ -272,4 +276,31 @@ TEST_CASE("a spatial arm whose contact region reaches the stretched-out arm: alp
   CHECK(r.status == "unbounded");
   CHECK(s.w.contains(r.witness_theta));
   CHECK(quantityAt(s.bp, QuantityKind::AlphaJI, r.witness_theta) > 1e6);  // the witness is nearly singular
+}
+
+TEST_CASE("the certifier's M (local frames) and M1 agree with the KDL-checked model", "[bounds][model]") {
+  // quantityAt computes M column by column in body frames; the model library's massMatrix
+  // (checked against KDL in test_model) works in the base frame. They must agree.
+  for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    std::mt19937 rng(3);
+    const VecX<Interval> D = domainBox(s.bp, QuantityKind::AlphaM1);
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM1);
+    for (int t = 0; t < 50; ++t) {
+      Eigen::VectorXd z(D.size());
+      for (int i = 0; i < D.size(); ++i) z(i) = std::uniform_real_distribution<double>(D(i).lo(), D(i).hi())(rng);
+      const Eigen::VectorXd q = z.head(L.n), pi = z.tail(L.np);
+      const auto F = forwardKinematics<double>(s.m, q);
+      const Eigen::MatrixXd Mbar = massMatrix(s.m, F);
+      const Eigen::MatrixXd Mpi = massMatrix(s.m, F, s.u.bodies<double>(s.m, pi));
+      const double lmax = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mbar).eigenvalues().maxCoeff();
+      const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mpi).eigenvalues().minCoeff();
+      const Eigen::MatrixXd X = Mpi.llt().solve(Mbar) - Eigen::MatrixXd::Identity(L.n, L.n);
+      const double m1 = Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues()(0);
+      INFO(path << " at " << z.transpose());
+      CHECK(quantityAt(s.bp, QuantityKind::AlphaM, q) == Approx(lmax).epsilon(1e-10));
+      CHECK(quantityAt(s.bp, QuantityKind::AlphaM2, z) == Approx(1.0 / lmin).epsilon(1e-8));
+      CHECK(quantityAt(s.bp, QuantityKind::AlphaM1, z) == Approx(m1).epsilon(1e-8));
+    }
+  }
 }

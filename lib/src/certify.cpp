@@ -15,6 +15,8 @@
 #include <cstdio>
 #include <limits>
 #include <queue>
+#include <sstream>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace cstab {
@@ -87,6 +89,10 @@ template <class S> MatX<S> gram(const MatX<S>& A) {  // A^T A
   return G;
 }
 
+inline double midOf(double x) { return x; }
+inline double midOf(const Interval& x) { return x.mid(); }
+inline double midOf(const IDual& x) { return x.v.mid(); }
+
 // A^-1 B for a symmetric positive definite A by Gaussian elimination without pivoting (the
 // pivots of an SPD matrix are positive); in interval arithmetic a pivot that contains 0
 // throws std::domain_error, which the caller turns into "no bound from this box".
@@ -147,9 +153,6 @@ bool firstJointInvariant(const RobotModel& m, QuantityKind k) {
   return true;
 }
 
-inline double midOf(double x) { return x; }
-inline double midOf(const Interval& x) { return x.mid(); }
-inline double midOf(const IDual& x) { return x.v.mid(); }
 
 // M and C do not depend on the point about which the spatial quantities are taken (every body
 // position shifted by the same constant vector o gives the same joint-space M and C in exact
@@ -203,6 +206,111 @@ bool lastJointInvariant(const RobotModel& m, QuantityKind k) {
   return true;
 }
 
+// M(theta) with column j computed in the frame of body j ("local frames"). M_ij is a scalar,
+// so any frame gives the same value in exact arithmetic; in interval arithmetic the base frame
+// makes every rotation carry the uncertainty of all joints before it and every lever arm the
+// distance from the base, while in body j's frame column j only involves the joints between i
+// and n, with short lever arms. This is what makes the enclosures of M tight enough for the
+// 3- to 7-joint arms. Bodies k >= j are reached by the forward recursion from body j; joints
+// i < j by the relative transform body i -> body j, inverted.
+template <class S> struct RelFrame {
+  Mat3<S> R;
+  Vec3<S> p;
+};
+template <class S>
+RelFrame<S> jointStep(const ChainJoint& jt, const S& q) {  // body k-1 -> body k (coordinates of k in k-1)
+  RelFrame<S> f;
+  const Mat3<S> Ro = detail::cast3<S>(jt.R_origin);
+  f.p = detail::cast3<S>(jt.p_origin);
+  if (jt.kind == JointKind::Revolute) {
+    f.R = detail::mul(Ro, detail::axisRotation<S>(jt.axis, q));
+  } else {
+    f.R = Ro;
+    f.p = f.p + detail::mul(Ro, detail::cast3<S>(jt.axis)) * q;
+  }
+  return f;
+}
+template <class S>
+MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector<BodyParams<S>>& bodies) {
+  const int n = m.dof();
+  std::vector<RelFrame<S>> step(n);  // step[k]: body k in body k-1's coordinates (k >= 1)
+  for (int k = 1; k < n; ++k) step[k] = jointStep<S>(m.joints[k], q(k));
+  const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
+  const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+  MatX<S> M(n, n);
+  for (int j = 0; j < n; ++j) {
+    // composite inertia of bodies j..n-1 in body j's frame
+    Mat3<S> R = I3;
+    Vec3<S> p = zero;
+    Mat6<S> Ic = spatialInertia(bodies[j], R, p);
+    for (int k = j + 1; k < n; ++k) {
+      p = p + detail::mul(R, step[k].p);
+      R = detail::mul(R, step[k].R);
+      Ic = Ic + spatialInertia(bodies[k], R, p);
+    }
+    // motion subspaces of joints i <= j in body j's frame
+    auto subspace = [&](int i, const Vec3<S>& z, const Vec3<S>& o) {
+      Vec6<S> sv;
+      if (m.joints[i].kind == JointKind::Revolute) {
+        sv.template head<3>() = z;
+        sv.template tail<3>() = detail::cross(o, z);
+      } else {
+        sv.template head<3>() = zero;
+        sv.template tail<3>() = z;
+      }
+      return sv;
+    };
+    const Vec6<S> Sj = subspace(j, detail::cast3<S>(m.joints[j].axis), zero);
+    const Vec6<S> F = Ic * Sj;
+    auto dot6 = [](const Vec6<S>& a, const Vec6<S>& b) {
+      S v = a(0) * b(0);
+      for (int r = 1; r < 6; ++r) v = v + a(r) * b(r);
+      return v;
+    };
+    M(j, j) = dot6(Sj, F);
+    // body i's frame in body j's coordinates, for i = j-1 down to 0: (Rb, pb)
+    Mat3<S> Rb = I3;  // body j -> body i rotation, accumulated: coordinates of j in i
+    Vec3<S> pb = zero;
+    for (int i = j - 1; i >= 0; --i) {
+      // T(i -> j) = step[i+1] * T(i+1 -> j)
+      pb = step[i + 1].p + detail::mul(step[i + 1].R, pb);
+      Rb = detail::mul(step[i + 1].R, Rb);
+      const Mat3<S> RbT = Rb.transpose();
+      const Vec3<S> zi = detail::mul(RbT, detail::cast3<S>(m.joints[i].axis));
+      const Vec3<S> oi = -detail::mul(RbT, pb);
+      // a prismatic joint i: its axis in body i is R_origin-free here? its motion is along
+      // R_origin_i axis_i in body i-1, which is axis_i in body i (no rotation about it)
+      const Vec6<S> Si = subspace(i, zi, oi);
+      M(i, j) = dot6(Si, F);
+      M(j, i) = M(i, j);
+    }
+  }
+  return M;
+}
+
+// A^-1 B = (Y A)^-1 (Y B) with Y the floating-point inverse of A's midpoint (exact for any
+// non-singular Y): interval Gaussian elimination on Y A, which is close to the identity, does
+// not blow up the way it does on a wide A with a small eigenvalue.
+template <class S> MatX<S> solvePreconditioned(const MatX<S>& A, const MatX<S>& B) {
+  const Eigen::Index n = A.rows();
+  Eigen::MatrixXd Am(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) Am(i, j) = midOf(A(i, j));
+  const Eigen::MatrixXd Y = Am.inverse();
+  if (!Y.allFinite()) return solveSpd<S>(A, B);
+  auto premul = [&](const MatX<S>& X) {
+    MatX<S> R(n, X.cols());
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < X.cols(); ++j) {
+        S v = S(Y(i, 0)) * X(0, j);
+        for (Eigen::Index k = 1; k < n; ++k) v = v + S(Y(i, k)) * X(k, j);
+        R(i, j) = v;
+      }
+    return R;
+  };
+  return solveSpd<S>(premul(A), premul(B));  // Y A is close to I: no pivoting needed
+}
+
 // The symmetric matrix G(z) whose lambda_max gives the quantity (see Phi), generic in S.
 template <class S>
 MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z) {
@@ -210,9 +318,10 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
   VecX<S> q = z.head(L.n);
   if (firstJointInvariant(m, k)) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
   if (lastJointInvariant(m, k)) q(L.n - 1) = S(0.0);  // nor, here, on theta_n
-  auto F = forwardKinematics<S>(m, q);
-  if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC)
-    shiftToMassCentreJoint(m, F);  // exact in real arithmetic: M and C do not depend on the origin
+  const bool needs_frames = !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2);
+  ChainFrames<S> F;
+  if (needs_frames) F = forwardKinematics<S>(m, q);
+  if (k == QuantityKind::AlphaDC) shiftToMassCentreJoint(m, F);  // exact in real arithmetic: C does not depend on the origin
   auto actualBodies = [&]() {
     if (L.np == 0) return nominalBodies<S>(m);
     return p.uncertainty->bodies<S>(m, VecX<S>(z.tail(L.np)));
@@ -226,8 +335,8 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     return d;
   };
   switch (k) {
-    case QuantityKind::AlphaM: return massMatrix(m, F);
-    case QuantityKind::AlphaM2: return MatX<S>(-massMatrix(m, F, actualBodies()));
+    case QuantityKind::AlphaM: return massMatrixLocal(m, q, nominalBodies<S>(m));
+    case QuantityKind::AlphaM2: return MatX<S>(-massMatrixLocal(m, q, actualBodies()));
     case QuantityKind::AlphaJ: return gram(taskJacobian(m, F));
     case QuantityKind::AlphaJI: return MatX<S>(-gram(taskJacobian(m, F)));
     case QuantityKind::BetaKin: {
@@ -238,7 +347,7 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     }
     case QuantityKind::AlphaM1: {  // X = M_pi^-1 M-bar - I,  (8)
       // M_pi^-1 M-bar - I = M_pi^-1 (M-bar - M_pi)
-      return gram(solveSpd<S>(massMatrix(m, F, actualBodies()), massMatrix(m, F, differenceBodies())));
+      return gram(solvePreconditioned<S>(massMatrixLocal(m, q, actualBodies()), massMatrixLocal(m, q, differenceBodies())));
     }
     case QuantityKind::AlphaDC: {  // C-bar(theta, theta_dot) - C_pi(theta, theta_dot),  (9)
       const VecX<S> qd = z.segment(L.n, L.nv);
@@ -413,6 +522,8 @@ struct Box {
   double upper;
   int split;  //!< suggested variable to bisect, or -1
   double size;  //!< sum of the sides scaled to the domain: among equal uppers (+inf), big boxes first
+  BoxClass cls;
+  int depth;
   bool operator<(const Box& o) const { return upper < o.upper || (upper == o.upper && size < o.size); }
 };
 
@@ -549,6 +660,26 @@ double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>
       }
     }
   }
+  if (k == QuantityKind::AlphaM1 && L.np) {
+    // sigma_max(M_pi^-1 (M-bar - M_pi)) <= sigma_max(M-bar - M_pi) / lambda_min(M_pi): finite as
+    // soon as lambda_min(M_pi) > 0 is proved, long before the solve above closes on wide boxes
+    try {
+      VecX<Interval> q = box.head(L.n);
+      q(0) = Interval(0.0);  // M does not depend on theta_1
+      const VecX<Interval> pi = box.tail(L.np);
+      const std::vector<BodyParams<Interval>> nom = nominalBodies<Interval>(p.robot());
+      const std::vector<BodyParams<Interval>> act = p.uncertainty->bodies<Interval>(p.robot(), pi);
+      std::vector<BodyParams<Interval>> diff = nom;
+      for (size_t i = 0; i < diff.size(); ++i) diff[i] = {nom[i].m - act[i].m, nom[i].h - act[i].h, nom[i].I_O - act[i].I_O};
+      const double lmin = symmetricEigenvalueBounds(massMatrixLocal(p.robot(), q, act)).min_lower;
+      const double smax = sigmaMaxBracket(massMatrixLocal(p.robot(), q, diff)).hi();
+      if (lmin > 0.0) {
+        const Interval r = Interval(smax) / Interval(lmin);
+        lam = std::min(lam, sqr(r).hi());
+      }
+    } catch (const std::domain_error&) {
+    }
+  }
   if (std::isnan(lam)) lam = kInf;
   const double u = phiUpper(phiOf(k), lam);
   const double shrink = g_enclosure_shrink.load(std::memory_order_relaxed);
@@ -582,18 +713,31 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     }
   };
   const VecX<Interval> D0 = domainBox(p, k);
+  // variables the quantity depends on (an invariant theta_1 or theta_n matters only for W)
+  std::vector<bool> relevant(D0.size(), true);
+  if (firstJointInvariant(p.robot(), k)) relevant[0] = false;
+  if (lastJointInvariant(p.robot(), k)) relevant[L.n - 1] = false;
   std::priority_queue<Box> heap;
-  auto push = [&](const VecX<Interval>& b) {
+  auto push = [&](const VecX<Interval>& b, int depth) {
     const BoxClass cls = classifyZ(p, L, b);
     if (cls == BoxClass::Outside) return;
-    consider(centre(b));
+    const Eigen::VectorXd c = centre(b);
+    consider(c);
     int split = -1;
     double u = upperOverBox(p, k, b, opt.second_order, &split);
+    // self-check: an enclosure of the box must hold the value at its centre (in or out of W).
+    // A sound enclosure never fails this; a broken one (a bug, or the test-only shrink) does.
+    const double vc = quantityAt(p, k, c);
+    if (std::isfinite(vc) && vc > u * (1.0 + 1e-9) + 1e-300)
+      throw NumericalError("the enclosure of " + res.key + " over a box is below the value at its centre (" +
+                           std::to_string(u) + " < " + std::to_string(vc) + "): the certificate would be wrong");
     if (std::isfinite(u) && u <= best) return;  // cannot hold a larger value than the witness
     // boxes on the boundary of W are split on their widest side, so that classification resolves
     double size = 0.0;
     for (int i = 0; i < b.size(); ++i) size += b(i).width() / std::max(D0(i).width(), 1e-300);
-    heap.push(Box{b, u, cls == BoxClass::Inside ? split : -1, size});
+    // boxes on the boundary of W alternate: the smear's choice, then the widest angle (which
+    // resolves the classification)
+    heap.push(Box{b, u, (cls == BoxClass::Inside || depth % 2 == 0) ? split : -1, size, cls, depth});
   };
   for (const Eigen::VectorXd& s : p.workspace->seeds(8)) {  // throws when W is empty
     Eigen::VectorXd z = centre(D0);
@@ -617,7 +761,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     if (k == QuantityKind::AlphaJI && witness.size() && !unbounded && proveSingularNear(p, L, witness)) unbounded = true;
   };
   trySingular();
-  if (!unbounded) push(D0);
+  if (!unbounded) push(D0, 0);
   double last_progress = 0.0;
   long cells = 1;
   double best_at_last_try = best;
@@ -659,6 +803,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     double wmax = -1.0;
     for (int i = 0; i < top.b.size() && widest; ++i) {
       if (top.b(i).lo() == top.b(i).hi()) continue;  // a fixed variable
+      if (!relevant[i] && top.cls != BoxClass::Boundary) continue;  // the quantity does not depend on it
+      // a box on the boundary of W x V: only theta and theta_dot decide its class, and wide
+      // angles are what make enclosures infinite; parameters are split by their smear only
+      if (top.cls == BoxClass::Boundary && i >= L.n + L.nv) continue;
       const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
       if (w > wmax) {
         wmax = w;
@@ -676,8 +824,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     VecX<Interval> a = top.b, b = top.b;
     a(dim) = Interval(top.b(dim).lo(), mid);
     b(dim) = Interval(mid, top.b(dim).hi());
-    push(a);
-    push(b);
+    push(a, top.depth + 1);
+    push(b, top.depth + 1);
     cells += 2;
     if (opt.progress && since(t0) - last_progress > 1.0) {
       last_progress = since(t0);
