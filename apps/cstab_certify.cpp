@@ -1,4 +1,4 @@
-// cstab-certify PROBLEM.yaml [--json OUT] [--rel-tol X] [--time-limit S] [--threads N] [--grid N]
+// cstab-certify PROBLEM.yaml [--json OUT] [--rel-tol X] [--time-limit S] [--threads N] [--only KEYS] [--grid N]
 // Certified brackets [lower at a witness, certified upper] for every robot quantity of
 // DESIGN §3 over the workspace, the speed ball and the uncertainty set (DESIGN §6-§8).
 // Exit codes: 0 analysis completed (whatever the statuses), 2 bad input, 3 numerical failure.
@@ -24,11 +24,13 @@ int main(int argc, char** argv) {
   double rel_tol = -1.0, time_limit = -1.0;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   long grid = 0;
+  std::vector<std::string> only;
   app.add_option("problem", problem_path, "problem file (YAML, DESIGN §6) with robot: and workspace:")->required();
   app.add_option("--json", json_path, "write the certification report (JSON, DESIGN §6) to this file");
   app.add_option("--rel-tol", rel_tol, "relative gap (upper - lower) / upper to reach (default: the file's certify.rel_tol, else 1e-4)");
   app.add_option("--time-limit", time_limit, "seconds per quantity (default: the file's certify.time_limit, else 60)");
   app.add_option("--threads", threads, "quantities certified at the same time")->capture_default_str();
+  app.add_option("--only", only, "certify only these quantities (comma-separated keys, e.g. alpha_M,alpha_JI)")->delimiter(',');
   app.add_option("--grid", grid, "instead of certifying, the paper's method: an evenly spaced grid of N points per joint (heuristic)");
   try {
     app.parse(argc, argv);
@@ -43,6 +45,13 @@ int main(int argc, char** argv) {
       throw InputError("--time-limit: expected a positive number of seconds");
     if (threads < 1) throw InputError("--threads: expected a positive integer");
     if (grid < 0 || grid > 100000) throw InputError("--grid: expected a number of points per joint in 1..100000");
+    for (const std::string& o : only) {
+      bool known = o == "alpha_Kin";
+      for (QuantityKind k : certifiedKinds()) known = known || o == quantityKey(k);
+      if (!known)
+        throw InputError("--only " + o + ": unknown quantity; expected keys among alpha_M, alpha_JI, alpha_J, alpha_Kin, "
+                         "beta_Kin, alpha_M1, alpha_M2, alpha_dC");
+    }
     Problem p = loadProblem(problem_path);
     const CertificationSetup s = makeCertificationSetup(p);
     CertifyOptions opt;
@@ -53,7 +62,7 @@ int main(int argc, char** argv) {
     if (grid > 0) {
       for (QuantityKind k : certifiedKinds()) r.results.push_back(gridEstimate(s.bounds, k, grid));
     } else {
-      r = certifyAll(s, opt, threads);
+      r = certifyAll(s, opt, threads, only);
     }
     std::cout << certificationTable(r);
     if (!json_path.empty()) {

@@ -38,9 +38,16 @@ const std::vector<QuantityKind>& certifiedKinds() {
   return k;
 }
 
-CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions& opt, int threads) {
+CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions& opt, int threads,
+                               const std::vector<std::string>& only) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<QuantityKind>& kinds = certifiedKinds();
+  std::vector<QuantityKind> kinds;
+  for (QuantityKind k : certifiedKinds()) {
+    const std::string key = quantityKey(k);
+    bool want = only.empty();
+    for (const std::string& o : only) want = want || o == key || (o == "alpha_Kin" && k == QuantityKind::AlphaJ);
+    if (want) kinds.push_back(k);
+  }
   std::vector<QuantityResult> res(kinds.size());
   std::vector<std::exception_ptr> err(kinds.size());
   std::atomic<size_t> next{0};

@@ -34,7 +34,9 @@ struct CertificationReport {
 
 // Certifies every quantity, `threads` of them at a time (each quantity's branch-and-bound is
 // sequential; different quantities run on different cores).
-CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions& opt, int threads);
+// `only` (keys of DESIGN §3; empty: all) restricts the quantities; alpha_Kin comes with alpha_J.
+CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions& opt, int threads,
+                               const std::vector<std::string>& only = {});
 
 std::string certificationJson(const CertificationReport& r, const Problem& p);
 std::string certificationTable(const CertificationReport& r);
