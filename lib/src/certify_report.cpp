@@ -71,7 +71,11 @@ CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions
   r.threads = threads;
   for (size_t i = 0; i < kinds.size(); ++i) {
     r.results.push_back(res[i]);
-    if (kinds[i] == QuantityKind::AlphaJ) {  // alpha_Kin: the incremental gain of the kinematics
+    const bool spring = !s.problem || !s.problem->has_environment || s.problem->environment.model == EnvironmentModel::Spring;
+    if (kinds[i] == QuantityKind::AlphaJ && spring) {  // alpha_Kin: the incremental gain of the kinematics
+      // for a spring environment (positions only) the Lipschitz constant of theta -> x over W
+      // is alpha_J (DESIGN §3 note); with damping the map includes theta_dot -> J theta_dot and
+      // alpha_Kin is not reported (give it under bounds:)
       QuantityResult kin = res[i];
       kin.key = "alpha_Kin";
       kin.note = "the Lipschitz constant of the kinematics over W: alpha_J (DESIGN §3 note)";
