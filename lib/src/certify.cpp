@@ -703,9 +703,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   }
   double best = -kInf;
   Eigen::VectorXd witness;
-  auto consider = [&](const Eigen::VectorXd& z) {
+  // z as a witness candidate; v is its value when the caller has it already
+  auto consider = [&](const Eigen::VectorXd& z, double v = std::numeric_limits<double>::quiet_NaN()) {
     if (!inDomain(p, k, z)) return;
-    const double v = quantityAt(p, k, z);
+    if (std::isnan(v)) v = quantityAt(p, k, z);
     if (!std::isfinite(v)) return;  // a floating-point singular J proves nothing: the boxes decide
     if (v > best || witness.size() == 0) {
       best = v;
@@ -722,12 +723,12 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     const BoxClass cls = classifyZ(p, L, b);
     if (cls == BoxClass::Outside) return;
     const Eigen::VectorXd c = centre(b);
-    consider(c);
+    const double vc = quantityAt(p, k, c);  // once: witness candidate and self-check
+    consider(c, vc);
     int split = -1;
     double u = upperOverBox(p, k, b, opt.second_order, &split);
     // self-check: an enclosure of the box must hold the value at its centre (in or out of W).
     // A sound enclosure never fails this; a broken one (a bug, or the test-only shrink) does.
-    const double vc = quantityAt(p, k, c);
     if (std::isfinite(vc) && vc > u * (1.0 + 1e-9) + 1e-300)
       throw NumericalError("the enclosure of " + res.key + " over a box is below the value at its centre (" +
                            std::to_string(u) + " < " + std::to_string(vc) + "): the certificate would be wrong");
