@@ -23,6 +23,8 @@ endif()
 # Eigen after CGAL would lose its target: find it first, in config mode.
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)  # the C library (nlopt.hpp wraps it); never also nlopt_cxx
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # Debian ships no CMake config for Ipopt
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -36,7 +36,7 @@ target_link_libraries(cstab_domain PUBLIC cstab_model PRIVATE CGAL::CGAL)
 target_compile_options(cstab_domain PRIVATE -Wall -Wextra -ffp-contract=off)
 
 # cstab_bounds: certified worst-case bounds by branch-and-bound over the workspace.
-add_library(cstab_bounds src/certify.cpp src/certify_report.cpp src/search.cpp)
+add_library(cstab_bounds src/certify.cpp src/certify_report.cpp src/search.cpp src/refine.cpp)
 add_library(cstab::bounds ALIAS cstab_bounds)
-target_link_libraries(cstab_bounds PUBLIC cstab_domain Threads::Threads PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt)
+target_link_libraries(cstab_bounds PUBLIC cstab_domain Threads::Threads PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt PkgConfig::IPOPT)
 target_compile_options(cstab_bounds PRIVATE -Wall -Wextra -ffp-contract=off)

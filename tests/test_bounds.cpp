@@ -1,6 +1,7 @@
 // Certified brackets against dense sampling, closed forms, the paper's grid, and a broken
 // enclosure that the sampling must catch.
 #include "cstab/bounds/certify.hpp"
+#include "cstab/bounds/refine.hpp"
 #include "cstab/errors.hpp"
 #include "cstab/model/model_problem.hpp"
 
@@ -31,6 +32,13 @@ struct Setup {
     bp.uncertainty = &u;
   }
 };
+// Writes a problem file whose robot is a bundled URDF (absolute path) and returns its path.
+std::string writeProblem(const std::string& name, const std::string& urdf, const std::string& rest) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream f(path);
+  f << "robot: {urdf: " << std::filesystem::current_path().string() << "/data/robots/" << urdf << ", " << rest;
+  return path;
+}
 // `count` random configurations of W (rejection sampling in the joint limits).
 std::vector<Eigen::VectorXd> sampleW(const Workspace& w, long count, unsigned seed) {
   std::mt19937 rng(seed);
@@ -73,9 +81,6 @@ double denseMax(const BoundsProblem& bp, QuantityKind k, const std::vector<Eigen
     }
   }
   return best;
-}
-double denseMax(const BoundsProblem& bp, QuantityKind k, long count, unsigned seed) {
-  return denseMax(bp, k, sampleW(*bp.workspace, count, seed), seed);
 }
 Eigen::VectorXd witnessZ(const QuantityResult& r) {
   Eigen::VectorXd z(r.witness_theta.size() + r.witness_theta_dot.size() + r.witness_params.size());
@@ -162,6 +167,15 @@ bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, doub
       for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
       if (j == 0)
         for (int i = 0; i < D.size(); ++i) z(i) = b(i).mid();
+      // corners and rest: some coordinates at an end of the box or, where it holds 0, at 0 (the
+      // vertex-by-vertex parameters and the Coulomb branches at theta_dot = 0 live there)
+      if (j % 3 == 1)
+        for (int i = 0; i < D.size(); ++i) {
+          const double r = u01(rng);
+          if (r < 0.2) z(i) = b(i).lo();
+          else if (r < 0.4) z(i) = b(i).hi();
+          else if (r < 0.6 && b(i).contains(0.0)) z(i) = 0.0;
+        }
       const double v = quantityAt(bp, k, z);
       if (std::isfinite(v) && v > up) return false;
     }
@@ -188,14 +202,9 @@ TEST_CASE("planar 2R, joint limits only: the brackets hold the closed forms", "[
   // sigma_min(J) and sigma_max(M) depend on q2 only; over q2 in [0.05, 3.09] the worst
   // sigma_max(J^-1) is at q2 = 0.05 (det J = l1 l2 sin q2) and the largest lambda_max(M) at the
   // most stretched elbow q2 = 0.05 as well (M11 decreases in q2 on [0, pi]).
-  const std::string path = "/tmp/cstab-test-2r-limits.yaml";
-  {
-    std::ofstream f(path);
-    f << "robot: {urdf: " << std::filesystem::current_path().string()
-      << "/data/robots/planar2r.urdf, base: base_link, tip: tool, task_space: [x, y]}\n"
-         "workspace: {joint_limits: [[-1.0, 1.0], [0.05, 3.09]]}\n";
-  }
-  const Setup s(path);
+  const Setup s(writeProblem("cstab-test-2r-limits.yaml", "planar2r.urdf",
+                             "base: base_link, tip: tool, task_space: [x, y]}\n"
+                             "workspace: {joint_limits: [[-1.0, 1.0], [0.05, 3.09]]}\n"));
   CertifyOptions opt;
   opt.rel_tol = 1e-6;
   const double l1 = 0.5, l2 = 0.4, m2 = 1.5, c1 = 0.25, c2 = 0.2, m1 = 2.0;
@@ -219,6 +228,79 @@ TEST_CASE("planar 2R, joint limits only: the brackets hold the closed forms", "[
   CHECK(rJ.lower <= closedJI(0.05) * (1 + 1e-12));
   CHECK(closedJI(0.05) <= rJ.upper);
   CHECK(rJ.rel_gap <= 1e-6);
+  // Ipopt's local refinement, from an interior point, climbs to the same worst case (q2 = 0.05)
+  for (QuantityKind k : {QuantityKind::AlphaM, QuantityKind::AlphaJI}) {
+    Eigen::VectorXd z(2);
+    z << 0.3, 1.5;
+    double v = quantityAt(s.bp, k, z);
+    const double closed = k == QuantityKind::AlphaM ? closedM(0.05) : closedJI(0.05);
+    INFO(quantityKey(k) << " from " << v << ", closed form " << closed);
+    REQUIRE(refineWitness(s.bp, k, z, v));
+    INFO("refined to " << v << " at " << z.transpose());
+    CHECK(s.w.contains(z));
+    CHECK(v <= closed * (1 + 1e-12));
+    CHECK(v == Approx(closed).epsilon(1e-6));  // an interior-point method stops ~1e-9 inside a bound
+    CHECK(v == Approx(quantityAt(s.bp, k, z)).epsilon(1e-15));
+  }
+}
+
+TEST_CASE("Ipopt's refinement keeps to the polygon and never beats a certified upper end", "[bounds][refine]") {
+  // minnesota2: an L-shaped contact region (two convex pieces); every quantity, from each of
+  // a few seeds of W
+  const Setup s("data/problems/minnesota2.yaml");
+  CertifyOptions opt;
+  opt.rel_tol = 1e-6;
+  int improved = 0;
+  for (QuantityKind k : {QuantityKind::AlphaM, QuantityKind::AlphaJI, QuantityKind::AlphaJ, QuantityKind::BetaKin}) {
+    const QuantityResult r = certifyQuantity(s.bp, k, opt);
+    for (const Eigen::VectorXd& seed : s.w.seeds(6)) {
+      Eigen::VectorXd z = seed;
+      double v = quantityAt(s.bp, k, z);
+      const double v0 = v;
+      if (refineWitness(s.bp, k, z, v)) ++improved;
+      INFO(r.key << " from " << v0 << " to " << v << " at " << z.transpose() << ", certified [" << r.lower << ", "
+                 << r.upper << "]");
+      CHECK(s.w.contains(z));
+      CHECK(v >= v0);
+      CHECK(v <= r.upper);
+    }
+  }
+  CHECK(improved > 0);
+}
+
+TEST_CASE("the parameters enter M affinely: lambda_min(M_pi) is least at a vertex of Pi", "[bounds][vertex]") {
+  // The vertex-by-vertex enclosure of alpha_M2 rests on this (lambda_min of an affine matrix is
+  // concave); a centre of mass that varies makes the model non-affine, and the certifier must
+  // not use vertices then.
+  const Setup s("data/problems/elbow3.yaml");
+  const VecX<Interval> P = s.u.box();
+  CHECK(s.u.affineOver(P));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto lambdaMin = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& pi) {
+    const auto F = forwardKinematics<double>(s.m, q);
+    const Eigen::MatrixXd M = massMatrix(s.m, F, s.u.bodies<double>(s.m, pi));
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff();
+  };
+  const std::vector<Eigen::VectorXd> thetas = sampleW(s.w, 200, 9);
+  for (const Eigen::VectorXd& q : thetas) {
+    double vmin = std::numeric_limits<double>::infinity();
+    for (unsigned mask = 0; mask < (1u << P.size()); ++mask) {
+      Eigen::VectorXd pi(P.size());
+      for (int i = 0; i < P.size(); ++i) pi(i) = (mask >> i) & 1u ? P(i).hi() : P(i).lo();
+      vmin = std::min(vmin, lambdaMin(q, pi));
+    }
+    for (int t = 0; t < 20; ++t) {
+      Eigen::VectorXd pi(P.size());
+      for (int i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
+      CHECK(lambdaMin(q, pi) >= vmin - 1e-12);
+    }
+  }
+  const Setup c(writeProblem("cstab-test-elbow3-com.yaml", "elbow3.urdf",
+                             "base: base_link, tip: tool, task_space: [x, y, z]}\n"
+                             "workspace: {polygon: [[0.30, -0.15], [0.50, -0.15], [0.50, 0.15], [0.30, 0.15]]}\n"
+                             "uncertainty: {links: {forearm: {mass: [1.8, 2.4], com_offset: [[-0.02, 0.02], 0, 0]}}}\n"));
+  CHECK_FALSE(c.u.affineOver(c.u.box()));
 }
 
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
@@ -253,14 +335,9 @@ TEST_CASE("a deliberately broken enclosure is refused by the branch-and-bound's 
 }
 
 TEST_CASE("a singular configuration inside W makes alpha_JI unbounded, with a witness", "[bounds][unbounded]") {
-  const std::string path = "/tmp/cstab-test-2r-singular.yaml";
-  {
-    std::ofstream f(path);
-    f << "robot: {urdf: " << std::filesystem::current_path().string()
-      << "/data/robots/planar2r.urdf, base: base_link, tip: tool, task_space: [x, y]}\n"
-         "workspace: {joint_limits: [[-0.5, 0.5], [-0.3, 0.4]]}\n";  // q2 = 0 (stretched) inside
-  }
-  const Setup s(path);
+  const Setup s(writeProblem("cstab-test-2r-singular.yaml", "planar2r.urdf",
+                             "base: base_link, tip: tool, task_space: [x, y]}\n"
+                             "workspace: {joint_limits: [[-0.5, 0.5], [-0.3, 0.4]]}\n"));  // q2 = 0 (stretched) inside
   CertifyOptions opt;
   opt.time_limit = 10;
   const QuantityResult r = certifyQuantity(s.bp, QuantityKind::AlphaJI, opt);

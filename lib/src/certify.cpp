@@ -1,4 +1,6 @@
 #include "cstab/bounds/certify.hpp"
+
+#include "cstab/bounds/refine.hpp"
 #include "cstab/bounds/search.hpp"
 
 #include "cstab/errors.hpp"
@@ -313,7 +315,8 @@ template <class S> MatX<S> solvePreconditioned(const MatX<S>& A, const MatX<S>& 
 
 // The symmetric matrix G(z) whose lambda_max gives the quantity (see Phi), generic in S.
 template <class S>
-MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z) {
+MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z,
+                const Eigen::VectorXd* coulomb_sign = nullptr) {
   const RobotModel& m = p.robot();
   VecX<S> q = z.head(L.n);
   if (firstJointInvariant(m, k)) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
@@ -353,7 +356,7 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
       const VecX<S> qd = z.segment(L.n, L.nv);
       const VecX<S> pi = z.tail(L.np);
       VecX<S> d = biasForces(m, F, qd, m.gravity, differenceBodies());
-      if (L.np) d = d - p.uncertainty->frictionTorque(pi, qd);
+      if (L.np) d = d - p.uncertainty->frictionTorque(pi, qd, coulomb_sign);
       MatX<S> G(1, 1);
       G(0, 0) = S(0.0);
       for (int i = 0; i < L.n; ++i) G(0, 0) = G(0, 0) + d(i) * d(i);
@@ -571,6 +574,33 @@ double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd&
   return phiValue(phiOf(k), lam);
 }
 
+bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z, Eigen::MatrixXd& G,
+                           std::vector<Eigen::MatrixXd>& dG) {
+  const VariableLayout L = layoutOf(p, k);
+  const int N = L.size();
+  if (N > kMaxDual || z.size() != N) return false;
+  if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) return false;
+  VecX<IDual> Z(N);
+  for (int i = 0; i < N; ++i) Z(i) = IDual::variable(Interval(z(i)), i, N);
+  MatX<IDual> GD;
+  try {
+    GD = gMatrix<IDual>(p, k, L, Z);
+  } catch (const std::domain_error&) {
+    return false;
+  }
+  const Eigen::Index n = GD.rows();
+  G.resize(n, n);
+  dG.assign(N, Eigen::MatrixXd(n, n));
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (Eigen::Index b = 0; b < n; ++b) {
+      G(a, b) = GD(a, b).v.mid();
+      for (int i = 0; i < N; ++i) dG[i](a, b) = GD(a, b).deriv(i).mid();
+    }
+  G = 0.5 * (G + G.transpose());
+  for (Eigen::MatrixXd& D : dG) D = 0.5 * (D + D.transpose());
+  return G.allFinite();
+}
+
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z) {
   const VariableLayout L = layoutOf(p, k);
   if (!p.workspace->contains(z.head(L.n))) return false;
@@ -592,32 +622,188 @@ VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k) {
   if (L.np) {
     b.tail(L.np) = p.uncertainty->box();
     if (k != QuantityKind::AlphaDC)  // friction does not enter M: fix it, so that nobody splits it
-      for (int i = 0; i < L.np; ++i) {
-        const std::string& nm = p.uncertainty->names()[i];
-        const auto ends = [&](const std::string& suf) {
-          return nm.size() >= suf.size() && nm.compare(nm.size() - suf.size(), suf.size(), suf) == 0;
-        };
-        if (ends(".viscous") || ends(".coulomb")) b(L.n + L.nv + i) = Interval(b(L.n + L.nv + i).lo());
-      }
+      for (int i = 0; i < L.np; ++i)
+        if (p.uncertainty->isFriction(i)) b(L.n + L.nv + i) = Interval(b(L.n + L.nv + i).lo());
   }
   return b;
 }
 
+namespace {
+constexpr int kMaxVertexDims = 6;  // 64 vertices
+constexpr int kSplitWidestAll = -2;  // split suggestion: the widest side, parameters included
+
+// The parameters that vary in `box` when the quantity's supremum over them is attained at a
+// vertex of the box: the model is affine in pi there (UncertainModel::affineOver), and
+// alpha_M2 = 1 / lambda_min(M_pi) (lambda_min of an affine symmetric matrix is concave, so its
+// minimum over the box is at a vertex). Empty otherwise.
+std::vector<int> vertexDims(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box) {
+  std::vector<int> out;
+  // alpha_dC qualifies too, but measured on elbow3 the vertices cost more than the splits of
+  // the parameters they save (bench/README.md), so only alpha_M2 uses them
+  if (L.np == 0 || k != QuantityKind::AlphaM2) return out;
+  if (!p.uncertainty->affineOver(VecX<Interval>(box.tail(L.np)))) return out;
+  // friction enters C-bar - C_pi once per joint and linearly, so interval evaluation over its
+  // range is already exact in it: only the body parameters go vertex by vertex
+  for (int i = L.n + L.nv; i < L.size(); ++i)
+    if (box(i).lo() != box(i).hi() && !p.uncertainty->isFriction(i - L.n - L.nv)) out.push_back(i);
+  if (static_cast<int>(out.size()) > kMaxVertexDims) out.clear();
+  return out;
+}
+VecX<Interval> vertexOf(VecX<Interval> b, const std::vector<int>& dims, unsigned mask) {
+  for (size_t j = 0; j < dims.size(); ++j) b(dims[j]) = Interval((mask >> j) & 1u ? b(dims[j]).hi() : b(dims[j]).lo());
+  return b;
+}
+// the smaller of two upper bounds, ignoring one that is NaN
+double tighter(double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b); }
+
+double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
+                 bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign = nullptr);
+
+// The branches of the Coulomb law over the box, one sign vector each (alpha_dC with friction):
+// sign(theta_dot_j) is +1, -1 or, at rest, any value of [-1, 1]. The quantity is a norm of a
+// function affine in that value, so its supremum over [-1, 1] is at -1 or +1; the branches of
+// a box are the signs its theta_dot_j can take (0 included, the value the point evaluation uses
+// at rest), and on each the function is smooth: the second-order form applies.
+std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  std::vector<Eigen::VectorXd> out;
+  if (L.nv == 0 || L.np == 0) return out;
+  out.push_back(Eigen::VectorXd::Zero(L.n));
+  for (int j : p.uncertainty->frictionJoints()) {
+    const Interval v = box(L.n + j);
+    std::vector<double> signs;
+    if (v.hi() > 0.0) signs.push_back(1.0);
+    if (v.lo() < 0.0) signs.push_back(-1.0);
+    if (v.contains(0.0)) signs.push_back(0.0);
+    std::vector<Eigen::VectorXd> next;
+    for (const Eigen::VectorXd& b : out)
+      for (double sg : signs) {
+        Eigen::VectorXd c = b;
+        c(j) = sg;
+        next.push_back(c);
+      }
+    out.swap(next);
+  }
+  return out;
+}
+
+// sup over the box of the quantity, vertex by vertex of the parameter box where vertexDims
+// allows it (exact: the supremum over those parameters is at a vertex), without the test-only
+// shrink
+double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order,
+                     int* split_dim) {
+  const VariableLayout L = layoutOf(p, k);
+  const std::vector<int> V = vertexDims(p, k, L, box);
+  const std::vector<Eigen::VectorXd> branches = k == QuantityKind::AlphaDC ? coulombBranches(p, L, box)
+                                                                           : std::vector<Eigen::VectorXd>{};
+  if (V.empty() && branches.empty()) return upperCore(p, k, L, box, second_order, split_dim);
+  double u = -kInf;
+  const size_t nb = std::max<size_t>(branches.size(), 1);
+  for (unsigned mask = 0; mask < (1u << V.size()); ++mask)
+    for (size_t b = 0; b < nb; ++b) {
+      int sd = -1;
+      const double uv = upperCore(p, k, L, vertexOf(box, V, mask), second_order, &sd,
+                                  branches.empty() ? nullptr : &branches[b]);
+      if (!(uv <= u)) {  // also takes a NaN or +inf
+        u = uv;
+        if (split_dim) *split_dim = sd;
+      }
+    }
+  return u;
+}
+
+// sigma_max(M-bar - M_pi) over the box (first order; at the vertices of the parameter box
+// when the model is affine in pi there, sigma_max of an affine matrix being convex)
+double sigmaMaxDeltaM(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  VecX<Interval> q = box.head(L.n);
+  q(0) = Interval(0.0);  // M does not depend on theta_1
+  const VecX<Interval> pi_box = box.tail(L.np);
+  std::vector<int> V;
+  if (p.uncertainty->affineOver(pi_box))
+    for (int i = 0; i < L.np; ++i)
+      if (pi_box(i).lo() != pi_box(i).hi()) V.push_back(i);
+  if (static_cast<int>(V.size()) > kMaxVertexDims) V.clear();
+  const std::vector<BodyParams<Interval>> nom = nominalBodies<Interval>(p.robot());
+  double smax = -kInf;
+  const unsigned count = V.empty() ? 1u : (1u << V.size());
+  for (unsigned mask = 0; mask < count; ++mask) {
+    const VecX<Interval> pi = V.empty() ? pi_box : vertexOf(pi_box, V, mask);
+    const std::vector<BodyParams<Interval>> act = p.uncertainty->bodies<Interval>(p.robot(), pi);
+    std::vector<BodyParams<Interval>> diff = nom;
+    for (size_t i = 0; i < diff.size(); ++i) diff[i] = {nom[i].m - act[i].m, nom[i].h - act[i].h, nom[i].I_O - act[i].I_O};
+    smax = std::max(smax, sigmaMaxBracket(massMatrixLocal(p.robot(), q, diff)).hi());
+  }
+  return smax;
+}
+
+// sigma_max(X), X = M_pi^-1 M-bar - I, over the box in centred form, given lambda_min(M_pi) >=
+// lmin > 0 over it. With c the centre, X(z) - X(c) = M_pi(z)^-1 K(z),
+//   K(z) = [M-bar(z) - M-bar(c)] - [M_pi(z) - M_pi(c)] W,   W = M_pi(c)^-1 M-bar(c),
+// and by the mean-value theorem K(z) lies in sum_i (z_i - c_i) (dM-bar/dz_i - dM_pi/dz_i W) with the
+// derivatives enclosed over the box. So sigma_max(X(z)) <= sigma_max(X(c)) + sigma_max(K) / lmin:
+// first order in the width, but with a small constant where the ratio bound is O(1).
+double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, double lmin) {
+  const int N = L.size();
+  if (N > kMaxDual || !(lmin > 0.0)) return kInf;
+  const RobotModel& m = p.robot();
+  VecX<IDual> Z(N);
+  for (int i = 0; i < N; ++i) Z(i) = IDual::variable(box(i), i, N);
+  VecX<IDual> qd = Z.head(L.n);
+  qd(0) = IDual(Interval(0.0));  // M does not depend on theta_1
+  const MatX<IDual> Mbar = massMatrixLocal(m, qd, nominalBodies<IDual>(m));
+  const MatX<IDual> Mpi = massMatrixLocal(m, qd, p.uncertainty->bodies<IDual>(m, VecX<IDual>(Z.tail(L.np))));
+  const Eigen::VectorXd c = centre(box);
+  VecX<Interval> C(N);
+  for (int i = 0; i < N; ++i) C(i) = Interval(c(i));
+  VecX<Interval> qc = C.head(L.n);
+  qc(0) = Interval(0.0);
+  const IMatrix Mbar_c = massMatrixLocal(m, qc, nominalBodies<Interval>(m));
+  const IMatrix Mpi_c = massMatrixLocal(m, qc, p.uncertainty->bodies<Interval>(m, VecX<Interval>(C.tail(L.np))));
+  const IMatrix W = solvePreconditioned<Interval>(Mpi_c, Mbar_c);  // throws if M_pi(c) is not proved regular
+  const Eigen::Index n = W.rows();
+  IMatrix Xc = W;
+  for (Eigen::Index i = 0; i < n; ++i) Xc(i, i) -= Interval(1.0);
+  IMatrix K = IMatrix::Constant(n, n, Interval(0.0));
+  for (int i = 0; i < N; ++i) {
+    const Interval t = box(i) - C(i);
+    if (t.lo() == 0.0 && t.hi() == 0.0) continue;
+    IMatrix Db(n, n), Dp(n, n);
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index b = 0; b < n; ++b) {
+        Db(a, b) = Mbar(a, b).deriv(i);
+        Dp(a, b) = Mpi(a, b).deriv(i);
+      }
+    const IMatrix DpW = mul(Dp, W);
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index b = 0; b < n; ++b) K(a, b) += (Db(a, b) - DpW(a, b)) * t;
+  }
+  const Interval r = sigmaMaxBracket(Xc) + sigmaMaxBracket(K) / Interval(lmin);
+  return r.hi();
+}
+}  // namespace
+
 double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order,
                     int* split_dim) {
   if (split_dim) *split_dim = -1;
-  const VariableLayout L = layoutOf(p, k);
+  const double u = upperUnshrunk(p, k, box, second_order, split_dim);
+  const double shrink = g_enclosure_shrink.load(std::memory_order_relaxed);
+  return (shrink != 0.0 && std::isfinite(u)) ? u * (1.0 - shrink) : u;  // test-only breakage
+}
+
+namespace {
+double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
+                 bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign) {
+  if (split_dim) *split_dim = -1;
   const int N = L.size();
   if (N > kMaxDual) second_order = false;
-  if (coulombStraddles(p, L, box)) second_order = false;
+  if (!coulomb_sign && coulombStraddles(p, L, box)) second_order = false;
   double lam = kInf;
   try {
     if (!second_order) {
-      lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box)).max_upper;
+      lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box, coulomb_sign)).max_upper;
     } else {
       VecX<IDual> Z(N);
       for (int i = 0; i < N; ++i) Z(i) = IDual::variable(box(i), i, N);
-      const MatX<IDual> GD = gMatrix<IDual>(p, k, L, Z);
+      const MatX<IDual> GD = gMatrix<IDual>(p, k, L, Z, coulomb_sign);
       const Eigen::Index n = GD.rows();
       IMatrix Gbox(n, n);
       std::vector<IMatrix> D(N, IMatrix(n, n));
@@ -647,44 +833,44 @@ double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>
         C(i) = Interval(c(i));
         T(i) = box(i) - C(i);
       }
-      const IMatrix Gc = gMatrix<Interval>(p, k, L, C);
-      lam = std::min(lam, lambdaMaxSecondOrder(Gc, D, T));
+      const IMatrix Gc = gMatrix<Interval>(p, k, L, C, coulomb_sign);
+      lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, T));
     }
   } catch (const std::domain_error&) {
     // an interval pivot or divisor contained 0 somewhere: keep whatever bound was formed
     if (second_order && !std::isfinite(lam)) {
       try {
-        lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box)).max_upper;
+        lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box, coulomb_sign)).max_upper;
       } catch (const std::domain_error&) {
         lam = kInf;
       }
     }
   }
   if (k == QuantityKind::AlphaM1 && L.np) {
-    // sigma_max(M_pi^-1 (M-bar - M_pi)) <= sigma_max(M-bar - M_pi) / lambda_min(M_pi): finite as
-    // soon as lambda_min(M_pi) > 0 is proved, long before the solve above closes on wide boxes
+    // sigma_max(M_pi^-1 (M-bar - M_pi)) <= sigma_max(M-bar - M_pi) / lambda_min(M_pi) = sigma_max(M-bar
+    // - M_pi) alpha_M2: finite as soon as lambda_min(M_pi) > 0 is proved, long before the solve
+    // above closes on wide boxes; both factors at the vertices of the parameter box where the
+    // model is affine there
     try {
-      VecX<Interval> q = box.head(L.n);
-      q(0) = Interval(0.0);  // M does not depend on theta_1
-      const VecX<Interval> pi = box.tail(L.np);
-      const std::vector<BodyParams<Interval>> nom = nominalBodies<Interval>(p.robot());
-      const std::vector<BodyParams<Interval>> act = p.uncertainty->bodies<Interval>(p.robot(), pi);
-      std::vector<BodyParams<Interval>> diff = nom;
-      for (size_t i = 0; i < diff.size(); ++i) diff[i] = {nom[i].m - act[i].m, nom[i].h - act[i].h, nom[i].I_O - act[i].I_O};
-      const double lmin = symmetricEigenvalueBounds(massMatrixLocal(p.robot(), q, act)).min_lower;
-      const double smax = sigmaMaxBracket(massMatrixLocal(p.robot(), q, diff)).hi();
-      if (lmin > 0.0) {
-        const Interval r = Interval(smax) / Interval(lmin);
-        lam = std::min(lam, sqr(r).hi());
+      int m2_split = -1;  // where the solve above failed, split where lambda_min(M_pi) is smeared most
+      const double m2 = upperUnshrunk(p, QuantityKind::AlphaM2, box, second_order, &m2_split);
+      // while lambda_min(M_pi) > 0 is not proved, split where it is smeared most; after that the
+      // solve's failure is the widths of theta and pi together: the widest side
+      if (split_dim && *split_dim < 0) *split_dim = std::isfinite(m2) ? kSplitWidestAll : m2_split;
+      const double smax = sigmaMaxDeltaM(p, L, box);
+      if (std::isfinite(m2) && std::isfinite(smax)) lam = tighter(lam, sqr(Interval(smax) * Interval(m2)).hi());
+      if (std::isfinite(m2) && m2 > 0.0) {
+        const double lmin = (Interval(1.0) / Interval(m2)).lo();
+        const double centred = m1Centred(p, L, box, lmin);
+        if (std::isfinite(centred)) lam = tighter(lam, sqr(Interval(centred)).hi());
       }
     } catch (const std::domain_error&) {
     }
   }
   if (std::isnan(lam)) lam = kInf;
-  const double u = phiUpper(phiOf(k), lam);
-  const double shrink = g_enclosure_shrink.load(std::memory_order_relaxed);
-  return (shrink != 0.0 && std::isfinite(u)) ? u * (1.0 - shrink) : u;  // test-only breakage
+  return phiUpper(phiOf(k), lam);
 }
+}  // namespace
 
 QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt) {
   const auto t0 = Clock::now();
@@ -718,12 +904,29 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   std::vector<bool> relevant(D0.size(), true);
   if (firstJointInvariant(p.robot(), k)) relevant[0] = false;
   if (lastJointInvariant(p.robot(), k)) relevant[L.n - 1] = false;
+  const std::vector<int> vdims = vertexDims(p, k, L, D0);  // enclosed vertex by vertex: never split
+  for (int i : vdims) relevant[i] = false;
   std::priority_queue<Box> heap;
   auto push = [&](const VecX<Interval>& b, int depth) {
     const BoxClass cls = classifyZ(p, L, b);
     if (cls == BoxClass::Outside) return;
-    const Eigen::VectorXd c = centre(b);
-    const double vc = quantityAt(p, k, c);  // once: witness candidate and self-check
+    // the centre (for parameters enclosed vertex by vertex, the best of the vertices at the
+    // centre's theta): evaluated once, as witness candidate and for the self-check
+    Eigen::VectorXd c = centre(b);
+    double vc = quantityAt(p, k, c);
+    if (!vdims.empty()) {
+      const Eigen::VectorXd c0 = c;
+      for (unsigned mask = 0; mask < (1u << vdims.size()); ++mask) {
+        Eigen::VectorXd cv = c0;
+        for (size_t j = 0; j < vdims.size(); ++j)
+          cv(vdims[j]) = (mask >> j) & 1u ? b(vdims[j]).hi() : b(vdims[j]).lo();
+        const double v = quantityAt(p, k, cv);
+        if (v > vc) {
+          vc = v;
+          c = cv;
+        }
+      }
+    }
     consider(c, vc);
     int split = -1;
     double u = upperOverBox(p, k, b, opt.second_order, &split);
@@ -806,8 +1009,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       if (top.b(i).lo() == top.b(i).hi()) continue;  // a fixed variable
       if (!relevant[i] && top.cls != BoxClass::Boundary) continue;  // the quantity does not depend on it
       // a box on the boundary of W x V: only theta and theta_dot decide its class, and wide
-      // angles are what make enclosures infinite; parameters are split by their smear only
-      if (top.cls == BoxClass::Boundary && i >= L.n + L.nv) continue;
+      // angles are what make enclosures infinite; parameters are split by their smear, or where
+      // the enclosure asked for the widest side of all (kSplitWidestAll)
+      if (top.cls == BoxClass::Boundary && i >= L.n + L.nv && top.split != kSplitWidestAll) continue;
+      if (i >= L.n + L.nv && !relevant[i]) continue;  // parameters enclosed vertex by vertex
       const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
       if (w > wmax) {
         wmax = w;
@@ -836,7 +1041,12 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   }
   if (witness.size() == 0)
     throw InputError("no configuration of the workspace was found for " + res.key + "; expected a reachable W");
-  if (!unbounded) localAscent(p, k, witness, best);
+  if (!unbounded) {
+    localAscent(p, k, witness, best);
+    RefineOptions ro;  // Ipopt from the final witness: a box centre may have beaten the global search's
+    ro.time_limit = 0.5;
+    refineWitness(p, k, witness, best, ro);
+  }
   fillWitness(p, L, witness, res);
   res.cells = cells;
   res.lower = best;

@@ -1,5 +1,7 @@
 #include "cstab/bounds/search.hpp"
 
+#include "cstab/bounds/refine.hpp"
+
 #include "cstab/model/algorithms.hpp"
 
 #include <nlopt.hpp>
@@ -97,6 +99,12 @@ QuantityResult globalSearch(const BoundsProblem& p, QuantityKind k, const Search
     std::vector<double> x(obj.arg.data(), obj.arg.data() + obj.arg.size());
     local(x, std::max(0.0, opt.time_limit - since(t0)));
   }
+  // 4. Ipopt on the smooth formulation from the best point, with the workspace's constraints
+  if (obj.arg.size()) {
+    RefineOptions ro;
+    ro.time_limit = std::max(0.05, std::min(1.0, opt.time_limit - since(t0)));
+    refineWitness(p, k, obj.arg, obj.best, ro);  // keeps the point unless Ipopt found a better one in the domain
+  }
   QuantityResult r;
   r.key = quantityKey(k);
   r.status = "heuristic";
@@ -113,7 +121,7 @@ QuantityResult globalSearch(const BoundsProblem& p, QuantityKind k, const Search
       if (row < 3) x.push_back(f.p_tip(row));
     r.witness_x = Eigen::Map<Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
   }
-  r.note = "global search (NLopt DIRECT-L + SBPLX): a witness, not a certificate";
+  r.note = "global search (NLopt DIRECT-L + SBPLX, then Ipopt): a witness, not a certificate";
   r.seconds = since(t0);
   return r;
 }

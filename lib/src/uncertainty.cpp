@@ -71,6 +71,17 @@ UncertainModel::UncertainModel(const RobotModel& robot, const UncertaintySpec& s
   }
 }
 
+bool UncertainModel::affineOver(const VecX<Interval>& pi_box) const {
+  auto fixed3 = [&](int first) {
+    for (int k = 0; k < 3; ++k)
+      if (pi_box(first + k).lo() != pi_box(first + k).hi()) return false;
+    return true;
+  };
+  for (const LinkParams& l : links_)
+    if (l.com >= 0 && !fixed3(l.com)) return false;
+  return payload_ < 0 || fixed3(payload_ + 1);
+}
+
 VecX<Interval> UncertainModel::box() const {
   VecX<Interval> b(dim());
   for (int i = 0; i < dim(); ++i) b(i) = Interval(lo_[i], hi_[i]);

@@ -84,9 +84,17 @@ bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 // The initial box of z: joint limits, [-s, s]^n for the speeds, the uncertainty box.
 VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k);
 // Rigorous upper bound of the quantity over a box of z (ignoring W: valid on the whole box).
-// With split_dim, also suggests the variable to bisect (largest width x |dG/dz_i|; -1 if none).
+// With split_dim, also suggests the variable to bisect (largest width x |dG/dz_i|; -1 if none,
+// -2 for the widest side with the parameters included).
 double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order = true,
                     int* split_dim = nullptr);
+
+// The symmetric matrix G(z) whose lambda_max gives the quantity (a monotone function of it, see
+// docs/bounds.md), and its partial derivatives dG/dz_i, at a point: floating point, from
+// interval duals over the degenerate box {z}, for gradient-based local search only. Returns
+// false when the layout has more than kMaxDual variables or G cannot be formed at z.
+bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z, Eigen::MatrixXd& G,
+                           std::vector<Eigen::MatrixXd>& dG);
 
 // Certified bracket of the supremum over the quantity's domain. Without uncertainty,
 // alpha_M1 and alpha_dC are exactly 0 (status certified, no cells).

@@ -49,6 +49,13 @@ class Workspace {
   // A convex partition of the polygon (counter-clockwise pieces), for linear constraints.
   std::vector<std::vector<Eigen::Vector2d>> convexPieces() const;
   const std::vector<Eigen::Vector2d>& polygon() const { return polygon_; }
+  // Which rows of the tip position W tests: the polygon's plane (u, v) and the height axis.
+  int planeRowU() const { return plane_u_; }
+  int planeRowV() const { return plane_v_; }
+  int heightRow() const { return height_axis_; }
+  bool hasHeight() const { return has_height_; }
+  double heightLo() const { return height_lo_; }
+  double heightHi() const { return height_hi_; }
 
  private:
   struct Impl;

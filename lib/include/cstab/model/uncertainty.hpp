@@ -46,9 +46,31 @@ class UncertainModel {
   VecX<Interval> box() const;
   Eigen::VectorXd nominalPoint() const;  //!< the parameters of the URDF model (clipped into the box)
   bool empty() const { return dim() == 0; }
+  // True when the body parameters and the friction torques are affine in pi over `pi_box`:
+  // no centre of mass varies in it (then m c and m [c]^2 are linear in the masses, and a
+  // mass-scaled or explicit inertia is linear too). A norm of something affine in pi is convex
+  // in pi, and lambda_min of a matrix affine in pi is concave: their worst cases over the box
+  // lie at its vertices.
+  bool affineOver(const VecX<Interval>& pi_box) const;
+  //! True when parameter i is a joint's friction coefficient (it enters C only, linearly).
+  bool isFriction(int i) const {
+    for (const Friction& f : friction_)
+      if (i == f.index || i == f.index + 1) return true;
+    return false;
+  }
 
   template <class S> std::vector<BodyParams<S>> bodies(const RobotModel& m, const VecX<S>& pi) const;
-  template <class S> VecX<S> frictionTorque(const VecX<S>& pi, const VecX<S>& qd) const;
+  // b theta_dot + f_c sign(theta_dot); with `sign` (one entry per joint) the Coulomb term uses
+  // sign[j] instead of sign(theta_dot_j): a branch of the law, for enclosures that take every
+  // branch in turn (a smooth function on each) instead of the hull.
+  template <class S>
+  VecX<S> frictionTorque(const VecX<S>& pi, const VecX<S>& qd, const Eigen::VectorXd* sign = nullptr) const;
+  //! The joints with friction parameters.
+  std::vector<int> frictionJoints() const {
+    std::vector<int> j;
+    for (const Friction& f : friction_) j.push_back(f.joint);
+    return j;
+  }
 
  private:
   struct LinkParams {
@@ -113,11 +135,12 @@ template <class S> std::vector<BodyParams<S>> UncertainModel::bodies(const Robot
   return out;
 }
 
-template <class S> VecX<S> UncertainModel::frictionTorque(const VecX<S>& pi, const VecX<S>& qd) const {
+template <class S>
+VecX<S> UncertainModel::frictionTorque(const VecX<S>& pi, const VecX<S>& qd, const Eigen::VectorXd* sign) const {
   VecX<S> tau(qd.size());
   for (int i = 0; i < qd.size(); ++i) tau(i) = S(0.0);
   for (const Friction& f : friction_)
-    tau(f.joint) = qd(f.joint) * pi(f.index) + detail::signOf(qd(f.joint)) * pi(f.index + 1);
+    tau(f.joint) = qd(f.joint) * pi(f.index) + (sign ? S((*sign)(f.joint)) : detail::signOf(qd(f.joint))) * pi(f.index + 1);
   return tau;
 }
 
