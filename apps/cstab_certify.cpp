@@ -4,6 +4,7 @@
 // Exit codes: 0 analysis completed (whatever the statuses), 2 bad input, 3 numerical failure.
 #include "cstab/bounds/certify_report.hpp"
 #include "cstab/errors.hpp"
+#include "cstab/io/command.hpp"
 #include "cstab/io/problem.hpp"
 #include "cstab/io/report.hpp"
 
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  try {
+  return runCommand("cstab-certify", [&]() -> int {
     if (rel_tol != -1.0 && !(rel_tol > 0.0 && rel_tol < 1.0))
       throw InputError("--rel-tol " + std::to_string(rel_tol) + ": expected a number in (0, 1), e.g. --rel-tol 1e-6");
     if (time_limit != -1.0 && !(time_limit > 0.0 && std::isfinite(time_limit)))
@@ -71,14 +72,5 @@ int main(int argc, char** argv) {
       f << certificationJson(r, p);
     }
     return 0;
-  } catch (const InputError& e) {
-    std::cerr << "cstab-certify: error: " << e.what() << "\n";
-    return 2;
-  } catch (const NumericalError& e) {
-    std::cerr << "cstab-certify: numerical failure: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "cstab-certify: numerical failure: " << e.what() << "\n";
-    return 3;
-  }
+  });
 }

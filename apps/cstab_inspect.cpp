@@ -5,6 +5,7 @@
 // Exit codes: 0 done, 2 bad input, 3 numerical failure.
 #include "cstab/domain/workspace.hpp"
 #include "cstab/errors.hpp"
+#include "cstab/io/command.hpp"
 #include "cstab/io/problem.hpp"
 #include "cstab/io/report.hpp"
 #include "cstab/model/algorithms.hpp"
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  try {
+  return runCommand("cstab-inspect", [&]() -> int {
     const Problem p = loadProblem(problem_path);
     const RobotModel m = loadProblemRobot(p);
     const UncertainModel um(m, p.uncertainty, p.path);  // validates the uncertainty set against the chain
@@ -129,11 +130,5 @@ int main(int argc, char** argv) {
       out << j.dump(2) << "\n";
     }
     return 0;
-  } catch (const InputError& e) {
-    std::cerr << "cstab-inspect: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "cstab-inspect: numerical failure: " << e.what() << "\n";
-    return 3;
-  }
+  });
 }

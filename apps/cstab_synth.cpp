@@ -3,6 +3,7 @@
 // Exit codes: 0 analysis completed (whatever the verdict), 2 bad input, 3 numerical failure.
 #include "cstab/bounds/certify_report.hpp"
 #include "cstab/errors.hpp"
+#include "cstab/io/command.hpp"
 #include "cstab/io/problem.hpp"
 #include "cstab/io/report.hpp"
 #include "cstab/lti/pd_loop.hpp"
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  try {
+  return runCommand("cstab-synth", [&]() -> int {
     const Problem p = loadProblem(problem_path);
     SynthesisReport r;
     r.problem = &p;
@@ -78,14 +79,5 @@ int main(int argc, char** argv) {
       f << synthesisJson(r);
     }
     return 0;
-  } catch (const InputError& e) {
-    std::cerr << "cstab-synth: error: " << e.what() << "\n";
-    return 2;
-  } catch (const NumericalError& e) {
-    std::cerr << "cstab-synth: numerical failure: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "cstab-synth: numerical failure: " << e.what() << "\n";
-    return 3;
-  }
+  });
 }

@@ -319,8 +319,8 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
                 const Eigen::VectorXd* coulomb_sign = nullptr) {
   const RobotModel& m = p.robot();
   VecX<S> q = z.head(L.n);
-  if (firstJointInvariant(m, k)) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
-  if (lastJointInvariant(m, k)) q(L.n - 1) = S(0.0);  // nor, here, on theta_n
+  if (L.drop_first) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
+  if (L.drop_last) q(L.n - 1) = S(0.0);  // nor, here, on theta_n
   const bool needs_frames = !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2);
   ChainFrames<S> F;
   if (needs_frames) F = forwardKinematics<S>(m, q);
@@ -557,6 +557,8 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   const bool uses_pi = k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC;
   if (uses_pi && p.uncertain()) L.np = p.uncertainty->dim();
   if (k == QuantityKind::AlphaDC) L.nv = L.n;
+  L.drop_first = firstJointInvariant(p.robot(), k);
+  L.drop_last = lastJointInvariant(p.robot(), k);
   return L;
 }
 
@@ -902,8 +904,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   const VecX<Interval> D0 = domainBox(p, k);
   // variables the quantity depends on (an invariant theta_1 or theta_n matters only for W)
   std::vector<bool> relevant(D0.size(), true);
-  if (firstJointInvariant(p.robot(), k)) relevant[0] = false;
-  if (lastJointInvariant(p.robot(), k)) relevant[L.n - 1] = false;
+  if (L.drop_first) relevant[0] = false;
+  if (L.drop_last) relevant[L.n - 1] = false;
   const std::vector<int> vdims = vertexDims(p, k, L, D0);  // enclosed vertex by vertex: never split
   for (int i : vdims) relevant[i] = false;
   std::priority_queue<Box> heap;

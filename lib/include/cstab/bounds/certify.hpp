@@ -60,6 +60,9 @@ void setEnclosureShrink(double shrink);
 // How a quantity's variables z are laid out: theta (n), then theta_dot (nv), then pi (np).
 struct VariableLayout {
   int n = 0, nv = 0, np = 0;
+  // The quantity does not depend on theta_1 (theta_n): it is held at 0 in the enclosures and
+  // split only to resolve W (checked exactly on the URDF's axes, see docs/bounds.md).
+  bool drop_first = false, drop_last = false;
   int size() const { return n + nv + np; }
 };
 VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k);
