@@ -334,6 +334,34 @@ TEST_CASE("a deliberately broken enclosure is refused by the branch-and-bound's 
   }
 }
 
+TEST_CASE("two branch-and-bound workers: valid brackets, and a failed self-check still stops", "[bounds][threads]") {
+  const Setup s("data/problems/elbow3.yaml");
+  const std::vector<Eigen::VectorXd> thetas = sampleW(s.w, 20000, 13);
+  for (QuantityKind k : {QuantityKind::AlphaM, QuantityKind::AlphaJI, QuantityKind::AlphaM2, QuantityKind::AlphaM1}) {
+    CertifyOptions opt;
+    opt.rel_tol = 1e-4;
+    opt.time_limit = 3;
+    const QuantityResult r1 = certifyQuantity(s.bp, k, opt);
+    opt.threads = 2;
+    const QuantityResult r2 = certifyQuantity(s.bp, k, opt);
+    INFO(r1.key << " 1 worker [" << r1.lower << ", " << r1.upper << "] " << r1.status << "; 2 workers [" << r2.lower
+                << ", " << r2.upper << "] " << r2.status);
+    CHECK(r2.lower <= r1.upper);  // both are brackets of the same supremum
+    CHECK(r1.lower <= r2.upper);
+    CHECK(denseMax(s.bp, k, thetas, 13) <= r2.upper);
+    CHECK(inDomain(s.bp, k, witnessZ(r2)));
+    if (r1.status == "certified") CHECK(r2.status == "certified");
+    if (r2.status == "certified") CHECK(r2.rel_gap <= 1e-4);
+  }
+  const Setup planar("data/problems/planar2r.yaml");
+  CertifyOptions opt;
+  opt.threads = 2;
+  opt.rel_tol = 1e-6;
+  testing::setEnclosureShrink(0.01);
+  CHECK_THROWS_AS(certifyQuantity(planar.bp, QuantityKind::AlphaJI, opt), NumericalError);
+  testing::setEnclosureShrink(0.0);
+}
+
 TEST_CASE("a singular configuration inside W makes alpha_JI unbounded, with a witness", "[bounds][unbounded]") {
   const Setup s(writeProblem("cstab-test-2r-singular.yaml", "planar2r.urdf",
                              "base: base_link, tip: tool, task_space: [x, y]}\n"
@@ -353,6 +381,37 @@ TEST_CASE("a spatial arm whose contact region reaches the stretched-out arm: alp
   CHECK(r.status == "unbounded");
   CHECK(s.w.contains(r.witness_theta));
   CHECK(quantityAt(s.bp, QuantityKind::AlphaJI, r.witness_theta) > 1e6);  // the witness is nearly singular
+}
+
+TEST_CASE("theta_1 is dropped from alpha_dC exactly when C does not depend on it", "[bounds][model]") {
+  // The flag (an exact test on the first axis and gravity) against the model itself: C at two
+  // values of theta_1, everything else equal.
+  int dropped = 0, kept = 0;
+  for (const char* path : {"data/problems/planar2r.yaml", "data/problems/minnesota2.yaml", "data/problems/elbow3.yaml",
+                           "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    const bool drop = layoutOf(s.bp, QuantityKind::AlphaDC).drop_first;
+    (drop ? dropped : kept)++;
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double diff = 0.0, scale = 0.0;
+    for (int t = 0; t < 20; ++t) {
+      Eigen::VectorXd q(s.m.dof()), qd(s.m.dof());
+      for (int i = 0; i < q.size(); ++i) {
+        q(i) = u(rng);
+        qd(i) = u(rng);
+      }
+      const Eigen::VectorXd c0 = biasForces(s.m, forwardKinematics<double>(s.m, q), qd, s.m.gravity);
+      q(0) += 1.3;
+      const Eigen::VectorXd c1 = biasForces(s.m, forwardKinematics<double>(s.m, q), qd, s.m.gravity);
+      diff = std::max(diff, (c1 - c0).norm());
+      scale = std::max(scale, c0.norm());
+    }
+    INFO(path << ": drop_first " << drop << ", |C(theta_1 + 1.3) - C(theta_1)| up to " << diff << " of " << scale);
+    CHECK(drop == (diff <= 1e-12 * scale));
+  }
+  CHECK(dropped > 0);
+  CHECK(kept > 0);
 }
 
 TEST_CASE("the certifier's M (local frames) and M1 agree with the KDL-checked model", "[bounds][model]") {

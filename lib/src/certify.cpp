@@ -14,12 +14,17 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
-#include <limits>
-#include <queue>
-#include <sstream>
 #include <cstdlib>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <queue>
+#include <set>
+#include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace cstab {
 
@@ -128,15 +133,28 @@ template <class S> MatX<S> solveSpd(MatX<S> A, MatX<S> B) {
 bool firstJointInvariant(const RobotModel& m, QuantityKind k) {
   if (m.dof() == 0) return false;
   if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) return true;
-  if (k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI) return false;
+  const bool bias = k == QuantityKind::AlphaDC;
+  if (k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI && !bias) return false;
   const ChainJoint& j = m.joints[0];
-  if (j.kind != JointKind::Revolute) return true;
-  Interval z0[3];
+  if (j.kind != JointKind::Revolute) return true;  // a translation of the whole chain changes neither
+  Interval z0[3];  // the first axis in the base frame
   for (int r = 0; r < 3; ++r) {
     z0[r] = Interval(0.0);
     for (int c = 0; c < 3; ++c) z0[r] += Interval(j.R_origin(r, c)) * Interval(j.axis(c));
   }
   auto zero = [&](int r) { return z0[r].lo() == 0.0 && z0[r].hi() == 0.0; };
+  if (bias) {
+    // C-bar - C_pi: the Coriolis and centrifugal terms do not depend on a rotation of the whole
+    // chain about the first axis, and gravity's torques do not either when gravity lies along
+    // that axis (checked exactly: axis x g has every component exactly 0)
+    const Eigen::Vector3d& g = m.gravity;
+    for (int r = 0; r < 3; ++r) {
+      const int a = (r + 1) % 3, b = (r + 2) % 3;
+      const Interval c = z0[a] * Interval(g(b)) - z0[b] * Interval(g(a));
+      if (!(c.lo() == 0.0 && c.hi() == 0.0)) return false;
+    }
+    return true;
+  }
   for (int block = 0; block < 2; ++block) {
     bool sel[3] = {false, false, false};
     int count = 0;
@@ -637,15 +655,15 @@ constexpr int kSplitWidestAll = -2;  // split suggestion: the widest side, param
 // The parameters that vary in `box` when the quantity's supremum over them is attained at a
 // vertex of the box: the model is affine in pi there (UncertainModel::affineOver), and
 // alpha_M2 = 1 / lambda_min(M_pi) (lambda_min of an affine symmetric matrix is concave, so its
-// minimum over the box is at a vertex). Empty otherwise.
+// minimum over the box is at a vertex) or alpha_dC = ||C-bar - C_pi|| (a norm of an affine
+// function is convex). Empty otherwise.
 std::vector<int> vertexDims(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box) {
   std::vector<int> out;
-  // alpha_dC qualifies too, but measured on elbow3 the vertices cost more than the splits of
-  // the parameters they save (bench/README.md), so only alpha_M2 uses them
-  if (L.np == 0 || k != QuantityKind::AlphaM2) return out;
+  if (L.np == 0 || !(k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC)) return out;
   if (!p.uncertainty->affineOver(VecX<Interval>(box.tail(L.np)))) return out;
-  // friction enters C-bar - C_pi once per joint and linearly, so interval evaluation over its
-  // range is already exact in it: only the body parameters go vertex by vertex
+  // friction enters C-bar - C_pi once per joint and linearly: interval evaluation over its range
+  // is nearly exact already, and measured on elbow3 its vertices cost more than they save, so
+  // only the body parameters go vertex by vertex (bench/README.md)
   for (int i = L.n + L.nv; i < L.size(); ++i)
     if (box(i).lo() != box(i).hi() && !p.uncertainty->isFriction(i - L.n - L.nv)) out.push_back(i);
   if (static_cast<int>(out.size()) > kMaxVertexDims) out.clear();
@@ -909,41 +927,59 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   const std::vector<int> vdims = vertexDims(p, k, L, D0);  // enclosed vertex by vertex: never split
   for (int i : vdims) relevant[i] = false;
   std::priority_queue<Box> heap;
-  auto push = [&](const VecX<Interval>& b, int depth) {
+  // One box's evaluation, without shared state (workers run it in parallel): its class, the
+  // value at its centre (for parameters enclosed vertex by vertex, the best of the vertices at
+  // the centre's theta; evaluated once, as witness candidate and for the self-check) and its
+  // enclosure. `prune_below` is a witness value known when the evaluation started.
+  struct Evaluated {
+    bool keep = false;
+    Box box;
+    Eigen::VectorXd c;
+    double vc = std::numeric_limits<double>::quiet_NaN();
+  };
+  auto evaluate = [&](const VecX<Interval>& b, int depth, double prune_below) {
+    Evaluated e;
     const BoxClass cls = classifyZ(p, L, b);
-    if (cls == BoxClass::Outside) return;
-    // the centre (for parameters enclosed vertex by vertex, the best of the vertices at the
-    // centre's theta): evaluated once, as witness candidate and for the self-check
-    Eigen::VectorXd c = centre(b);
-    double vc = quantityAt(p, k, c);
+    if (cls == BoxClass::Outside) return e;
+    e.c = centre(b);
+    e.vc = quantityAt(p, k, e.c);
     if (!vdims.empty()) {
-      const Eigen::VectorXd c0 = c;
+      const Eigen::VectorXd c0 = e.c;
       for (unsigned mask = 0; mask < (1u << vdims.size()); ++mask) {
         Eigen::VectorXd cv = c0;
         for (size_t j = 0; j < vdims.size(); ++j)
           cv(vdims[j]) = (mask >> j) & 1u ? b(vdims[j]).hi() : b(vdims[j]).lo();
         const double v = quantityAt(p, k, cv);
-        if (v > vc) {
-          vc = v;
-          c = cv;
+        if (v > e.vc) {
+          e.vc = v;
+          e.c = cv;
         }
       }
     }
-    consider(c, vc);
     int split = -1;
-    double u = upperOverBox(p, k, b, opt.second_order, &split);
+    const double u = upperOverBox(p, k, b, opt.second_order, &split);
     // self-check: an enclosure of the box must hold the value at its centre (in or out of W).
     // A sound enclosure never fails this; a broken one (a bug, or the test-only shrink) does.
-    if (std::isfinite(vc) && vc > u * (1.0 + 1e-9) + 1e-300)
+    if (std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
       throw NumericalError("the enclosure of " + res.key + " over a box is below the value at its centre (" +
-                           std::to_string(u) + " < " + std::to_string(vc) + "): the certificate would be wrong");
-    if (std::isfinite(u) && u <= best) return;  // cannot hold a larger value than the witness
-    // boxes on the boundary of W are split on their widest side, so that classification resolves
+                           std::to_string(u) + " < " + std::to_string(e.vc) + "): the certificate would be wrong");
+    if (std::isfinite(u) && u <= std::max(prune_below, e.vc)) return e;  // cannot beat a witness
     double size = 0.0;
     for (int i = 0; i < b.size(); ++i) size += b(i).width() / std::max(D0(i).width(), 1e-300);
     // boxes on the boundary of W alternate: the smear's choice, then the widest angle (which
     // resolves the classification)
-    heap.push(Box{b, u, (cls == BoxClass::Inside || depth % 2 == 0) ? split : -1, size, cls, depth});
+    e.keep = true;
+    e.box = Box{b, u, (cls == BoxClass::Inside || depth % 2 == 0) ? split : -1, size, cls, depth};
+    return e;
+  };
+  // its result, with the shared state held: the witness candidate, then the box unless pruned
+  auto apply = [&](Evaluated& e) {
+    if (e.c.size()) consider(e.c, e.vc);
+    if (e.keep && !(std::isfinite(e.box.upper) && e.box.upper <= best)) heap.push(std::move(e.box));
+  };
+  auto push = [&](const VecX<Interval>& b, int depth) {
+    Evaluated e = evaluate(b, depth, best);
+    apply(e);
   };
   for (const Eigen::VectorXd& s : p.workspace->seeds(8)) {  // throws when W is empty
     Eigen::VectorXd z = centre(D0);
@@ -972,75 +1008,124 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   long cells = 1;
   double best_at_last_try = best;
   res.status = "certified";
-  while (!heap.empty()) {
-    const double U = heap.top().upper;
-    if (best > 0.0 && std::isfinite(U) && (U - best) <= opt.rel_tol * U) break;
-    if (best == 0.0 && U <= 0.0) break;
-    if (since(t0) > opt.time_limit || cells >= opt.max_boxes) {
-      res.status = "time_limit";
-      break;
-    }
-    if (k == QuantityKind::AlphaJI && !std::isfinite(U) && best > 10.0 * best_at_last_try) {
-      best_at_last_try = best;  // the witness moved towards a singularity: try to prove one
-      localAscent(p, k, witness, best);
-      trySingular();
-      if (unbounded) break;
-    }
-    Box top = heap.top();
-    heap.pop();
-    // alpha_JI: a sign change of det J between two opposite corners of a box inside W proves a
-    // singular configuration in W (intermediate value theorem on the segment between them)
-    if (k == QuantityKind::AlphaJI && !std::isfinite(top.upper) && classifyZ(p, L, top.b) == BoxClass::Inside) {
-      Eigen::VectorXd lo(L.n), hi(L.n);
-      for (int i = 0; i < L.n; ++i) {
-        lo(i) = top.b(i).lo();
-        hi(i) = top.b(i).hi();
+  // Best-first over opt.threads workers sharing the heap. A worker pops the top box, splits it
+  // and evaluates both halves without the lock; the boxes in flight count towards the upper
+  // end (`inflight`), so the stopping test never misses a region, and on a stop every worker
+  // first puts its halves back: the heap then covers the whole domain again.
+  std::mutex mu;
+  std::condition_variable cv;
+  std::multiset<double> inflight;
+  int busy = 0;
+  bool stop = unbounded;
+  std::exception_ptr failure;
+  auto worker = [&]() {
+    std::unique_lock<std::mutex> lk(mu);
+    while (!stop) {
+      if (heap.empty()) {
+        if (busy == 0) break;  // nothing left anywhere: the witness is the supremum
+        cv.wait(lk);
+        continue;
       }
-      const Interval d0 = detAt(p.robot(), lo), d1 = detAt(p.robot(), hi);
-      if ((d0.positive() && d1.negative()) || (d0.negative() && d1.positive())) {
-        unbounded = true;
-        witness = centre(top.b);
+      double U = heap.top().upper;
+      if (!inflight.empty()) U = std::max(U, *inflight.rbegin());
+      if ((best > 0.0 && std::isfinite(U) && (U - best) <= opt.rel_tol * U) || (best == 0.0 && U <= 0.0)) break;
+      if (since(t0) > opt.time_limit || cells >= opt.max_boxes) {
+        res.status = "time_limit";
         break;
       }
-    }
-    // split the widest side, widths of speeds and parameters scaled to those of the angles
-    int dim = top.split;
-    const bool widest = dim < 0;
-    double wmax = -1.0;
-    for (int i = 0; i < top.b.size() && widest; ++i) {
-      if (top.b(i).lo() == top.b(i).hi()) continue;  // a fixed variable
-      if (!relevant[i] && top.cls != BoxClass::Boundary) continue;  // the quantity does not depend on it
-      // a box on the boundary of W x V: only theta and theta_dot decide its class, and wide
-      // angles are what make enclosures infinite; parameters are split by their smear, or where
-      // the enclosure asked for the widest side of all (kSplitWidestAll)
-      if (top.cls == BoxClass::Boundary && i >= L.n + L.nv && top.split != kSplitWidestAll) continue;
-      if (i >= L.n + L.nv && !relevant[i]) continue;  // parameters enclosed vertex by vertex
-      const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
-      if (w > wmax) {
-        wmax = w;
-        dim = i;
+      if (k == QuantityKind::AlphaJI && !std::isfinite(U) && best > 10.0 * best_at_last_try) {
+        best_at_last_try = best;  // the witness moved towards a singularity: try to prove one
+        localAscent(p, k, witness, best);
+        trySingular();
+        if (unbounded) break;
+      }
+      Box top = heap.top();
+      heap.pop();
+      // alpha_JI: a sign change of det J between two opposite corners of a box inside W proves
+      // a singular configuration in W (intermediate value theorem on the segment between them)
+      if (k == QuantityKind::AlphaJI && !std::isfinite(top.upper) && classifyZ(p, L, top.b) == BoxClass::Inside) {
+        Eigen::VectorXd lo(L.n), hi(L.n);
+        for (int i = 0; i < L.n; ++i) {
+          lo(i) = top.b(i).lo();
+          hi(i) = top.b(i).hi();
+        }
+        const Interval d0 = detAt(p.robot(), lo), d1 = detAt(p.robot(), hi);
+        if ((d0.positive() && d1.negative()) || (d0.negative() && d1.positive())) {
+          unbounded = true;
+          witness = centre(top.b);
+          heap.push(top);
+          break;
+        }
+      }
+      // split the widest side, widths of speeds and parameters scaled to those of the angles
+      int dim = top.split;
+      const bool widest = dim < 0;
+      double wmax = -1.0;
+      for (int i = 0; i < top.b.size() && widest; ++i) {
+        if (top.b(i).lo() == top.b(i).hi()) continue;  // a fixed variable
+        if (!relevant[i] && top.cls != BoxClass::Boundary) continue;  // the quantity does not depend on it
+        // a box on the boundary of W x V: only theta and theta_dot decide its class, and wide
+        // angles are what make enclosures infinite; parameters are split by their smear, or where
+        // the enclosure asked for the widest side of all (kSplitWidestAll)
+        if (top.cls == BoxClass::Boundary && i >= L.n + L.nv && top.split != kSplitWidestAll) continue;
+        if (i >= L.n + L.nv && !relevant[i]) continue;  // parameters enclosed vertex by vertex
+        const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
+        if (w > wmax) {
+          wmax = w;
+          dim = i;
+        }
+      }
+      if (dim < 0) dim = 0;
+      const double mid = top.b(dim).mid();
+      if (!(mid > top.b(dim).lo() && mid < top.b(dim).hi())) {  // cannot split further
+        res.status = "time_limit";
+        res.note = "a box reached the floating-point resolution";
+        heap.push(top);
+        break;
+      }
+      VecX<Interval> a = top.b, b = top.b;
+      a(dim) = Interval(top.b(dim).lo(), mid);
+      b(dim) = Interval(mid, top.b(dim).hi());
+      const auto slot = inflight.insert(top.upper);
+      ++busy;
+      const double prune_below = best;
+      lk.unlock();
+      Evaluated ea, eb;
+      std::exception_ptr err;
+      try {
+        ea = evaluate(a, top.depth + 1, prune_below);
+        eb = evaluate(b, top.depth + 1, prune_below);
+      } catch (...) {
+        err = std::current_exception();
+      }
+      lk.lock();
+      inflight.erase(slot);
+      --busy;
+      if (err) {
+        if (!failure) failure = err;
+        heap.push(top);  // keeps the heap a cover of the domain
+        break;
+      }
+      apply(ea);
+      apply(eb);
+      cells += 2;
+      cv.notify_all();
+      if (opt.progress && since(t0) - last_progress > 1.0) {
+        last_progress = since(t0);
+        std::fprintf(stderr, "  %s: %ld boxes, bracket [%.9g, %.9g], %.1f s\n", res.key.c_str(), cells, best,
+                     heap.empty() ? best : heap.top().upper, last_progress);
       }
     }
-    if (dim < 0) dim = 0;
-    const double mid = top.b(dim).mid();
-    if (!(mid > top.b(dim).lo() && mid < top.b(dim).hi())) {  // cannot split further
-      res.status = "time_limit";
-      res.note = "a box reached the floating-point resolution";
-      heap.push(top);
-      break;
-    }
-    VecX<Interval> a = top.b, b = top.b;
-    a(dim) = Interval(top.b(dim).lo(), mid);
-    b(dim) = Interval(mid, top.b(dim).hi());
-    push(a, top.depth + 1);
-    push(b, top.depth + 1);
-    cells += 2;
-    if (opt.progress && since(t0) - last_progress > 1.0) {
-      last_progress = since(t0);
-      std::fprintf(stderr, "  %s: %ld boxes, bracket [%.9g, %.9g], %.1f s\n", res.key.c_str(), cells, best,
-                   heap.empty() ? best : heap.top().upper, last_progress);
-    }
+    stop = true;  // whoever leaves first stops the others; they put their halves back first
+    cv.notify_all();
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, opt.threads); ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
   }
+  if (failure) std::rethrow_exception(failure);
   if (witness.size() == 0)
     throw InputError("no configuration of the workspace was found for " + res.key + "; expected a reachable W");
   if (!unbounded) {

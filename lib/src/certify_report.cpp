@@ -51,10 +51,14 @@ CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions
   std::vector<QuantityResult> res(kinds.size());
   std::vector<std::exception_ptr> err(kinds.size());
   std::atomic<size_t> next{0};
+  // quantities run in parallel; threads beyond the number of quantities go to the
+  // branch-and-bound inside each (cstab-certify --only alpha_M uses every core on one quantity)
+  CertifyOptions each = opt;
+  each.threads = std::max(1, threads / std::max(1, static_cast<int>(kinds.size())));
   auto work = [&]() {
     for (size_t i; (i = next++) < kinds.size();) {
       try {
-        res[i] = certifyQuantity(s.bounds, kinds[i], opt);
+        res[i] = certifyQuantity(s.bounds, kinds[i], each);
       } catch (...) {
         err[i] = std::current_exception();
       }
@@ -68,7 +72,7 @@ CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions
   for (const std::exception_ptr& e : err)
     if (e) std::rethrow_exception(e);
   CertificationReport r;
-  r.threads = threads;
+  r.threads = threads * each.threads;
   for (size_t i = 0; i < kinds.size(); ++i) {
     r.results.push_back(res[i]);
     const bool spring = !s.problem || !s.problem->has_environment || s.problem->environment.model == EnvironmentModel::Spring;

@@ -48,6 +48,7 @@ struct CertifyOptions {
   long max_boxes = 50000000;
   bool progress = false;        //!< progress on stderr for runs longer than a second
   bool second_order = true;     //!< use the second-order enclosure (off: first order only)
+  int threads = 1;              //!< branch-and-bound workers for this quantity (sharing one heap)
 };
 
 namespace testing {

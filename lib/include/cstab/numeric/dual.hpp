@@ -120,24 +120,5 @@ inline bool operator!=(const IDual& a, const IDual& b) { return !(a == b); }
 
 namespace Eigen {
 template <>
-struct NumTraits<cstab::IDual> : GenericNumTraits<double> {
-  typedef cstab::IDual Real;
-  typedef cstab::IDual NonInteger;
-  typedef cstab::IDual Nested;
-  typedef cstab::IDual Literal;
-  enum {
-    IsComplex = 0,
-    IsInteger = 0,
-    IsSigned = 1,
-    RequireInitialization = 1,
-    ReadCost = 20,
-    AddCost = 40,
-    MulCost = 80
-  };
-  static inline Real epsilon() { return cstab::IDual(std::numeric_limits<double>::epsilon()); }
-  static inline Real dummy_precision() { return cstab::IDual(1e-12); }
-  static inline Real highest() { return cstab::IDual(std::numeric_limits<double>::max()); }
-  static inline Real lowest() { return cstab::IDual(-std::numeric_limits<double>::max()); }
-  static inline int digits10() { return 15; }
-};
+struct NumTraits<cstab::IDual> : cstab::detail::WrappedDoubleNumTraits<cstab::IDual, 20, 40, 80> {};
 }  // namespace Eigen

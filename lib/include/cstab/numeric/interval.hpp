@@ -140,28 +140,25 @@ inline bool operator!=(const Interval& a, const Interval& b) { return !(a == b);
 
 }  // namespace cstab
 
-namespace Eigen {
-template <>
-struct NumTraits<cstab::Interval> : GenericNumTraits<double> {
-  typedef cstab::Interval Real;
-  typedef cstab::Interval NonInteger;
-  typedef cstab::Interval Nested;
-  typedef cstab::Interval Literal;
-  enum {
-    IsComplex = 0,
-    IsInteger = 0,
-    IsSigned = 1,
-    RequireInitialization = 1,
-    ReadCost = 2,
-    AddCost = 4,
-    MulCost = 8
-  };
-  static inline Real epsilon() { return cstab::Interval(std::numeric_limits<double>::epsilon()); }
-  static inline Real dummy_precision() { return cstab::Interval(1e-12); }
-  static inline Real highest() { return cstab::Interval(std::numeric_limits<double>::max()); }
-  static inline Real lowest() { return cstab::Interval(std::numeric_limits<double>::lowest()); }
+namespace cstab::detail {
+// Eigen's traits for a scalar that wraps doubles (Interval, IDual): only the costs differ.
+template <class T, int Read, int Add, int Mul> struct WrappedDoubleNumTraits : Eigen::GenericNumTraits<double> {
+  typedef T Real;
+  typedef T NonInteger;
+  typedef T Nested;
+  typedef T Literal;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = Read, AddCost = Add, MulCost = Mul };
+  static inline Real epsilon() { return T(std::numeric_limits<double>::epsilon()); }
+  static inline Real dummy_precision() { return T(1e-12); }
+  static inline Real highest() { return T(std::numeric_limits<double>::max()); }
+  static inline Real lowest() { return T(std::numeric_limits<double>::lowest()); }
   static inline int digits10() { return 15; }
 };
+}  // namespace cstab::detail
+
+namespace Eigen {
+template <>
+struct NumTraits<cstab::Interval> : cstab::detail::WrappedDoubleNumTraits<cstab::Interval, 2, 4, 8> {};
 template <typename BinaryOp>
 struct ScalarBinaryOpTraits<cstab::Interval, double, BinaryOp> {
   typedef cstab::Interval ReturnType;
