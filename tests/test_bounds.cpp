@@ -414,6 +414,38 @@ TEST_CASE("theta_1 is dropped from alpha_dC exactly when C does not depend on it
   CHECK(kept > 0);
 }
 
+TEST_CASE("joints proved not to move the tip do not move it", "[bounds][model]") {
+  // the exact test against forward kinematics: moving such a joint leaves the tip where it is;
+  // moving any other joint moves it somewhere in the random configurations tried
+  int fixed = 0;
+  for (const char* path : {"data/problems/planar2r.yaml", "data/problems/elbow3.yaml", "data/problems/puma560.yaml",
+                           "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    const std::vector<bool> moves = jointsMovingTip(s.m);
+    REQUIRE(static_cast<int>(moves.size()) == s.m.dof());
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(-2.0, 2.0);
+    for (int j = 0; j < s.m.dof(); ++j) {
+      double shift = 0.0;
+      for (int t = 0; t < 20; ++t) {
+        Eigen::VectorXd q(s.m.dof());
+        for (int i = 0; i < q.size(); ++i) q(i) = u(rng);
+        const Eigen::Vector3d p0 = forwardKinematics<double>(s.m, q).p_tip;
+        q(j) += 0.7;
+        shift = std::max(shift, (forwardKinematics<double>(s.m, q).p_tip - p0).norm());
+      }
+      INFO(path << " joint " << j << " moves_tip " << moves[j] << ", largest tip shift " << shift);
+      if (!moves[j]) {
+        ++fixed;
+        CHECK(shift <= 1e-12);
+      } else {
+        CHECK(shift > 1e-6);
+      }
+    }
+  }
+  CHECK(fixed >= 3);  // the PUMA's wrist
+}
+
 TEST_CASE("the certifier's M (local frames) and M1 agree with the KDL-checked model", "[bounds][model]") {
   // quantityAt computes M column by column in body frames; the model library's massMatrix
   // (checked against KDL in test_model) works in the base frame. They must agree.

@@ -226,6 +226,34 @@ bool lastJointInvariant(const RobotModel& m, QuantityKind k) {
   return true;
 }
 
+// Which joints move the tip's position (and so can change whether a configuration is in W).
+// Joint j does not when it is revolute and the tip, fixed in body j's frame because no later
+// joint moves it, lies on joint j's axis: checked exactly in interval arithmetic from the
+// tip's position in the last body's frame back towards the base (a wrist whose axes meet at
+// the tip: the PUMA's three last joints). Anything not proved exact counts as moving the tip.
+}  // namespace
+
+std::vector<bool> jointsMovingTip(const RobotModel& m) {
+  const int n = m.dof();
+  std::vector<bool> moves(n, true);
+  Vec3<Interval> t = detail::cast3<Interval>(m.p_tip);  // the tip in body j's frame
+  for (int j = n - 1; j >= 0; --j) {
+    const ChainJoint& jt = m.joints[j];
+    if (jt.kind != JointKind::Revolute) break;
+    bool on_axis = true;
+    for (int r = 0; r < 3 && on_axis; ++r) {
+      const Interval c = Interval(jt.axis((r + 1) % 3)) * t((r + 2) % 3) - Interval(jt.axis((r + 2) % 3)) * t((r + 1) % 3);
+      on_axis = c.lo() == 0.0 && c.hi() == 0.0;
+    }
+    if (!on_axis) break;
+    moves[j] = false;
+    t = Vec3<Interval>(detail::mul(detail::cast3<Interval>(jt.R_origin), t) + detail::cast3<Interval>(jt.p_origin));
+  }
+  return moves;
+}
+
+namespace {
+
 // M(theta) with column j computed in the frame of body j ("local frames"). M_ij is a scalar,
 // so any frame gives the same value in exact arithmetic; in interval arithmetic the base frame
 // makes every rotation carry the uncertainty of all joints before it and every lever arm the
@@ -926,6 +954,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   if (L.drop_last) relevant[L.n - 1] = false;
   const std::vector<int> vdims = vertexDims(p, k, L, D0);  // enclosed vertex by vertex: never split
   for (int i : vdims) relevant[i] = false;
+  const std::vector<bool> moves_tip = jointsMovingTip(p.robot());  // the angles that decide W
   std::priority_queue<Box> heap;
   // One box's evaluation, without shared state (workers run it in parallel): its class, the
   // value at its centre (for parameters enclosed vertex by vertex, the best of the vertices at
@@ -1068,6 +1097,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
         // angles are what make enclosures infinite; parameters are split by their smear, or where
         // the enclosure asked for the widest side of all (kSplitWidestAll)
         if (top.cls == BoxClass::Boundary && i >= L.n + L.nv && top.split != kSplitWidestAll) continue;
+        // nor, on the boundary, an angle that does not move the tip (it cannot resolve W)
+        if (top.cls == BoxClass::Boundary && i < L.n && !moves_tip[i] && !relevant[i]) continue;
+        if (top.cls == BoxClass::Boundary && i < L.n && !moves_tip[i] && top.split != kSplitWidestAll &&
+            top.depth % 2 != 0) continue;
         if (i >= L.n + L.nv && !relevant[i]) continue;  // parameters enclosed vertex by vertex
         const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
         if (w > wmax) {

@@ -100,6 +100,12 @@ double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>
 bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z, Eigen::MatrixXd& G,
                            std::vector<Eigen::MatrixXd>& dG);
 
+// Which joints move the tip's position (and so can decide whether a configuration is in W):
+// false for a revolute joint whose axis goes through the tip whatever the later joints do
+// (checked exactly; anything not proved counts as moving the tip). Boxes on the boundary of W
+// are not split along the others to resolve W.
+std::vector<bool> jointsMovingTip(const RobotModel& m);
+
 // Certified bracket of the supremum over the quantity's domain. Without uncertainty,
 // alpha_M1 and alpha_dC are exactly 0 (status certified, no cells).
 QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt);
