@@ -84,12 +84,16 @@ double phiValue(Phi f, double lam) {
   return kInf;
 }
 
+inline double square(double x) { return x * x; }
+inline Interval square(const Interval& x) { return sqr(x); }  // non-negative, tighter than x * x
+inline IDual square(const IDual& x) { return sqr(x); }
+
 template <class S> MatX<S> gram(const MatX<S>& A) {  // A^T A
   MatX<S> G(A.cols(), A.cols());
   for (Eigen::Index i = 0; i < A.cols(); ++i)
     for (Eigen::Index j = 0; j <= i; ++j) {
-      S s = A(0, i) * A(0, j);
-      for (Eigen::Index r = 1; r < A.rows(); ++r) s = s + A(r, i) * A(r, j);
+      S s = i == j ? square(A(0, i)) : A(0, i) * A(0, j);
+      for (Eigen::Index r = 1; r < A.rows(); ++r) s = s + (i == j ? square(A(r, i)) : A(r, i) * A(r, j));
       G(i, j) = s;
       G(j, i) = s;
     }
@@ -359,10 +363,25 @@ template <class S> MatX<S> solvePreconditioned(const MatX<S>& A, const MatX<S>& 
   return solveSpd<S>(premul(A), premul(B));  // Y A is close to I: no pivoting needed
 }
 
-// The symmetric matrix G(z) whose lambda_max gives the quantity (see Phi), generic in S.
 template <class S>
 MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z,
-                const Eigen::VectorXd* coulomb_sign = nullptr) {
+                const Eigen::VectorXd* coulomb_sign = nullptr, bool as_vector = false);
+
+// beta_Kin and alpha_dC are norms of a vector v(z) (the tip's task position; C-bar - C_pi), and
+// G = v^T v (1 x 1): v itself, generic in S.
+bool isVectorNorm(QuantityKind k) { return k == QuantityKind::BetaKin || k == QuantityKind::AlphaDC; }
+template <class S>
+VecX<S> normVector(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z,
+                   const Eigen::VectorXd* coulomb_sign = nullptr) {
+  const MatX<S> v = gMatrix<S>(p, k, L, z, coulomb_sign, true);
+  return VecX<S>(v.col(0));
+}
+
+// The symmetric matrix G(z) whose lambda_max gives the quantity (see Phi), generic in S. With
+// `as_vector` (beta_Kin, alpha_dC only) the column v instead of G = v^T v.
+template <class S>
+MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z,
+                const Eigen::VectorXd* coulomb_sign, bool as_vector) {
   const RobotModel& m = p.robot();
   VecX<S> q = z.head(L.n);
   if (L.drop_first) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
@@ -389,10 +408,10 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     case QuantityKind::AlphaJ: return gram(taskJacobian(m, F));
     case QuantityKind::AlphaJI: return MatX<S>(-gram(taskJacobian(m, F)));
     case QuantityKind::BetaKin: {
-      MatX<S> G(1, 1);
-      G(0, 0) = S(0.0);
-      for (int r : translationalRows(m)) G(0, 0) = G(0, 0) + F.p_tip(r) * F.p_tip(r);
-      return G;
+      const std::vector<int> rows = translationalRows(m);
+      MatX<S> v(static_cast<Eigen::Index>(rows.size()), 1);
+      for (size_t r = 0; r < rows.size(); ++r) v(static_cast<Eigen::Index>(r), 0) = F.p_tip(rows[r]);
+      return as_vector ? v : gram(v);
     }
     case QuantityKind::AlphaM1: {  // X = M_pi^-1 M-bar - I,  (8)
       // M_pi^-1 M-bar - I = M_pi^-1 (M-bar - M_pi)
@@ -403,10 +422,8 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
       const VecX<S> pi = z.tail(L.np);
       VecX<S> d = biasForces(m, F, qd, m.gravity, differenceBodies());
       if (L.np) d = d - p.uncertainty->frictionTorque(pi, qd, coulomb_sign);
-      MatX<S> G(1, 1);
-      G(0, 0) = S(0.0);
-      for (int i = 0; i < L.n; ++i) G(0, 0) = G(0, 0) + d(i) * d(i);
-      return G;
+      const MatX<S> v = d;
+      return as_vector ? v : gram(v);
     }
   }
   throw std::logic_error("gMatrix: unknown quantity");
@@ -543,6 +560,27 @@ BoxClass classifyZ(const BoundsProblem& p, const VariableLayout& L, const VecX<I
   if (lo2.lo() > s2.hi()) return BoxClass::Outside;  // every speed in the box is too fast
   if (hi2.hi() > s2.lo()) return BoxClass::Boundary;
   return c;
+}
+
+// Shrinks the speeds of a box to the speed ball's bounding box given the others:
+// theta_dot_i^2 <= s^2 - sum_{j != i} mig(theta_dot_j)^2 (outward rounded). Only points outside V
+// are removed, so a set of boxes that covered W x V x Pi still does. False when the box misses V.
+bool contractSpeeds(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box) {
+  if (L.nv == 0) return true;
+  const Interval s2 = sqr(Interval(p.workspace->maxJointSpeed()));
+  for (int i = 0; i < L.nv; ++i) {
+    Interval others(0.0);
+    for (int j = 0; j < L.nv; ++j)
+      if (j != i) others += sqr(Interval(box(L.n + j).mig()));
+    const double r2 = (s2 - others).hi();
+    if (r2 < 0.0) return false;
+    const double r = sqrt_nonneg(Interval(r2)).hi();
+    Interval& x = box(L.n + i);
+    const double lo = std::max(x.lo(), -r), hi = std::min(x.hi(), r);
+    if (lo > hi) return false;
+    x = Interval(lo, hi);
+  }
+  return true;
 }
 
 // Heuristic local ascent from a witness, staying in the domain (coordinate steps, shrinking).
@@ -838,6 +876,54 @@ double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>
 }
 
 namespace {
+// Upper bound of ||v(z)||^2 over the box for beta_Kin and alpha_dC, second order. With c the
+// centre and t = z - c, each component's mean-value enclosure v_j in v_j(c) + sum_i dv_j/dz_i t_i
+// (derivatives over the box; intersected with the natural enclosure) gives
+//   ||v||^2 <= sum_j mag(v_j)^2                              (first order), and
+//   ||v||^2 in ||v(c)||^2 + sum_i t_i 2 sum_j v_j dv_j/dz_i  (mean value on v^T v, second order:
+//                                                            v_j -> v_j(c) as the box shrinks),
+// the second being the older form with the natural enclosure of v replaced by the tighter v_j.
+double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
+                              const Eigen::VectorXd* coulomb_sign, int* split_dim) {
+  const int N = L.size();
+  VecX<IDual> Z(N);
+  for (int i = 0; i < N; ++i) Z(i) = IDual::variable(box(i), i, N);
+  const VecX<IDual> vd = normVector<IDual>(p, k, L, Z, coulomb_sign);
+  const Eigen::VectorXd c = centre(box);
+  VecX<Interval> C(N), T(N);
+  for (int i = 0; i < N; ++i) {
+    C(i) = Interval(c(i));
+    T(i) = box(i) - C(i);
+  }
+  const VecX<Interval> vc = normVector<Interval>(p, k, L, C, coulomb_sign);
+  const Eigen::Index nv = vd.size();
+  VecX<Interval> v(nv);
+  Interval first(0.0), g(0.0);
+  for (Eigen::Index j = 0; j < nv; ++j) {
+    Interval mv = vc(j);
+    for (int i = 0; i < N; ++i)
+      if (!(T(i).lo() == 0.0 && T(i).hi() == 0.0)) mv += vd(j).deriv(i) * T(i);
+    const Interval& nat = vd(j).v;  // both enclose v_j over the box: so does their intersection
+    v(j) = Interval(std::max(mv.lo(), nat.lo()), std::min(mv.hi(), nat.hi()));
+    if (v(j).lo() > v(j).hi()) v(j) = mv;  // disjoint only through a bug elsewhere; the self-check will tell
+    first += sqr(Interval(v(j).mag()));
+    g += sqr(vc(j));
+  }
+  double smax = -1.0;
+  for (int i = 0; i < N; ++i) {
+    if (T(i).lo() == 0.0 && T(i).hi() == 0.0) continue;
+    Interval dg(0.0);
+    for (Eigen::Index j = 0; j < nv; ++j) dg += Interval(2.0) * v(j) * vd(j).deriv(i);
+    g += dg * T(i);
+    const double sm = dg.mag() * box(i).width();  // the smear of v^T v along z_i
+    if (split_dim && sm > smax) {
+      smax = sm;
+      *split_dim = i;
+    }
+  }
+  return std::min(first.hi(), g.hi());
+}
+
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                  bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign) {
   if (split_dim) *split_dim = -1;
@@ -846,7 +932,9 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   if (!coulomb_sign && coulombStraddles(p, L, box)) second_order = false;
   double lam = kInf;
   try {
-    if (!second_order) {
+    if (second_order && isVectorNorm(k)) {
+      lam = normSquaredSecondOrder(p, k, L, box, coulomb_sign, split_dim);
+    } else if (!second_order) {
       lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box, coulomb_sign)).max_upper;
     } else {
       VecX<IDual> Z(N);
@@ -966,8 +1054,9 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     Eigen::VectorXd c;
     double vc = std::numeric_limits<double>::quiet_NaN();
   };
-  auto evaluate = [&](const VecX<Interval>& b, int depth, double prune_below) {
+  auto evaluate = [&](VecX<Interval> b, int depth, double prune_below) {
     Evaluated e;
+    if (!contractSpeeds(p, L, b)) return e;  // the box misses the speed ball
     const BoxClass cls = classifyZ(p, L, b);
     if (cls == BoxClass::Outside) return e;
     e.c = centre(b);
