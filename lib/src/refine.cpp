@@ -229,6 +229,12 @@ bool refineWitness(const BoundsProblem& p, QuantityKind k, Eigen::VectorXd& z, d
     const TipPoint t = tipPoint(p.robot(), Eigen::VectorXd(z.head(p.robot().dof())));
     edges = pieceEdges(*p.workspace, Eigen::Vector2d(t.p(p.workspace->planeRowU()), t.p(p.workspace->planeRowV())));
   }
+  // Debian's Ipopt solves with sequential MUMPS, whose MPI stubs are not thread-safe
+  // ("MPI_PACK_SIZE should not be called" and an abort when two threads are inside it): one
+  // Ipopt at a time, from its creation to its destruction (the solver's destructor calls
+  // MUMPS too, so the lock is taken before `app` exists and released after it is gone)
+  static std::mutex ipopt_mutex;
+  std::lock_guard<std::mutex> lock(ipopt_mutex);
   Ipopt::SmartPtr<WitnessNlp> nlp = new WitnessNlp(p, k, z, u0, edges);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
@@ -239,10 +245,6 @@ bool refineWitness(const BoundsProblem& p, QuantityKind k, Eigen::VectorXd& z, d
   app->Options()->SetNumericValue("tol", 1e-10);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);  // never step outside the limits
-  // Debian's Ipopt solves with sequential MUMPS, whose MPI stubs are not thread-safe
-  // ("MPI_PACK_SIZE should not be called" and an abort when two solves overlap): one at a time
-  static std::mutex ipopt_mutex;
-  std::lock_guard<std::mutex> lock(ipopt_mutex);
   try {
     if (app->Initialize() != Ipopt::Solve_Succeeded) return false;
     app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
