@@ -472,3 +472,52 @@ TEST_CASE("the certifier's M (local frames) and M1 agree with the KDL-checked mo
     }
   }
 }
+
+TEST_CASE("theta_1 slices keep every configuration of W and an inside slice is inside", "[bounds][domain]") {
+  // classifyOverFirst replaces splitting theta_1 in the heap for quantities that do not depend
+  // on it: the slices it drops must hold no configuration of W, and a box it calls inside must
+  // have one theta_1 (the first candidate) that puts every point of the other angles in W
+  int classes[3] = {0, 0, 0};
+  for (const char* path : {"data/problems/minnesota2.yaml", "data/problems/elbow3.yaml"}) {
+    const Setup s(path);
+    const QuantityKind k = QuantityKind::AlphaM2;
+    const VariableLayout L = layoutOf(s.bp, k);
+    REQUIRE(L.drop_first);
+    const VecX<Interval> D = domainBox(s.bp, k);
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    for (int t = 0; t < 400; ++t) {
+      VecX<Interval> box = D;
+      for (int i = 0; i < L.n; ++i) {  // theta_1: a random range; the others: narrow, at random
+        const double w = i == 0 ? D(i).width() * u01(rng) : D(i).width() * 0.1 * u01(rng);
+        const double lo = D(i).lo() + (D(i).width() - w) * u01(rng);
+        box(i) = Interval(lo, lo + w);
+      }
+      VecX<Interval> out = box;
+      std::vector<Interval> slices;
+      std::vector<double> theta1;
+      const BoxClass c = classifyOverFirst(s.bp, L, out, slices, theta1);
+      ++classes[static_cast<int>(c)];
+      INFO(path << " box " << t << " class " << static_cast<int>(c) << ", " << slices.size() << " slices");
+      for (const Interval& sl : slices) CHECK((sl.lo() >= out(0).lo() && sl.hi() <= out(0).hi()));
+      for (int j = 0; j < 2000; ++j) {
+        Eigen::VectorXd q(L.n);
+        for (int i = 0; i < L.n; ++i) q(i) = box(i).lo() + box(i).width() * u01(rng);
+        if (s.w.contains(q)) {
+          CHECK(c != BoxClass::Outside);
+          bool held = false;
+          for (const Interval& sl : slices) held = held || sl.contains(q(0));
+          CHECK(held);
+        }
+        if (c == BoxClass::Inside) {
+          q(0) = theta1.front();
+          CHECK(s.w.contains(q));
+        }
+      }
+    }
+  }
+  // the boxes tried reach all three classes
+  CHECK(classes[static_cast<int>(BoxClass::Inside)] > 10);
+  CHECK(classes[static_cast<int>(BoxClass::Outside)] > 10);
+  CHECK(classes[static_cast<int>(BoxClass::Boundary)] > 10);
+}

@@ -11,10 +11,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -548,8 +550,8 @@ Eigen::VectorXd taskX(const RobotModel& m, const Eigen::VectorXd& q) {
 }
 
 // Proven classification of a z box against W x V x Pi (Pi is the box itself).
-BoxClass classifyZ(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
-  BoxClass c = p.workspace->classify(VecX<Interval>(box.head(L.n)));
+// The class against W x V of a z box whose theta part has class c against W.
+BoxClass withSpeeds(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, BoxClass c) {
   if (c == BoxClass::Outside || L.nv == 0) return c;
   Interval lo2(0.0), hi2(0.0);
   for (int i = 0; i < L.nv; ++i) {
@@ -560,6 +562,9 @@ BoxClass classifyZ(const BoundsProblem& p, const VariableLayout& L, const VecX<I
   if (lo2.lo() > s2.hi()) return BoxClass::Outside;  // every speed in the box is too fast
   if (hi2.hi() > s2.lo()) return BoxClass::Boundary;
   return c;
+}
+BoxClass classifyZ(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  return withSpeeds(p, L, box, p.workspace->classify(VecX<Interval>(box.head(L.n))));
 }
 
 // Shrinks the speeds of a box to the speed ball's bounding box given the others:
@@ -611,6 +616,7 @@ struct Box {
   double size;  //!< sum of the sides scaled to the domain: among equal uppers (+inf), big boxes first
   BoxClass cls;
   int depth;
+  std::vector<Interval> slices;  //!< theta_1 slices not proved outside W (classifyOverFirst), else empty
   bool operator<(const Box& o) const { return upper < o.upper || (upper == o.upper && size < o.size); }
 };
 
@@ -1008,6 +1014,72 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
 }
 }  // namespace
 
+// The class of a z box for a quantity that does not depend on theta_1 (VariableLayout::drop_first):
+// that of its projection, i.e. whether some theta_1 of the box's range puts the rest of it in
+// W x V. theta_1 is cut into slices here rather than split in the heap, where boxes that differ
+// only in theta_1 would each carry the same enclosure. `slices` (in: the parent's, empty for
+// the whole of box(0); out: the box's) are bisected breadth first until one is proved inside W
+// (then every point of the other variables has a theta_1 in W), or they are as narrow as the
+// box's other angles, or a budget of classifications is spent; slices proved outside W go
+// (exact: only points outside W are removed) and box(0) shrinks to the hull of the others.
+// A box passes its slices to its halves, so the refinement goes on over the generations.
+// `theta1` gets the middles of the slices, the inside one first: candidates for the centre.
+BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box,
+                           std::vector<Interval>& slices, std::vector<double>& theta1) {
+  constexpr int kMaxCalls = 64, kMaxSlices = 32;
+  double wmin = 0.0;
+  for (int i = 1; i < L.n; ++i) wmin = std::max(wmin, box(i).width());
+  std::deque<Interval> pending;
+  if (slices.empty()) {
+    pending.push_back(box(0));
+  } else {
+    for (const Interval& s : slices) {  // the parent's slices, cut to this box's range
+      const double lo = std::max(s.lo(), box(0).lo()), hi = std::min(s.hi(), box(0).hi());
+      if (lo <= hi) pending.push_back(Interval(lo, hi));
+    }
+  }
+  std::vector<Interval> kept;
+  bool inside = false;
+  theta1.clear();
+  VecX<Interval> q = box.head(L.n);
+  for (int calls = 0; !pending.empty();) {
+    const Interval s = pending.front();
+    pending.pop_front();
+    if (inside || calls >= kMaxCalls) {  // not examined: kept whole
+      kept.push_back(s);
+      continue;
+    }
+    q(0) = s;
+    const BoxClass c = p.workspace->classify(q);
+    ++calls;
+    if (c == BoxClass::Outside) continue;
+    if (c == BoxClass::Inside) {
+      inside = true;
+      theta1.insert(theta1.begin(), s.mid());
+    } else if (s.width() > wmin && s.mid() > s.lo() && s.mid() < s.hi()) {
+      pending.push_back(Interval(s.lo(), s.mid()));
+      pending.push_back(Interval(s.mid(), s.hi()));
+      continue;
+    } else {
+      theta1.push_back(s.mid());
+    }
+    kept.push_back(s);
+  }
+  if (kept.empty()) return BoxClass::Outside;
+  std::sort(kept.begin(), kept.end(), [](const Interval& a, const Interval& b) { return a.lo() < b.lo(); });
+  slices.clear();  // touching slices merged while there are too many
+  for (const Interval& s : kept) {
+    if (!slices.empty() && kept.size() > static_cast<size_t>(kMaxSlices) && slices.back().hi() >= s.lo())
+      slices.back() = Interval(slices.back().lo(), std::max(slices.back().hi(), s.hi()));
+    else
+      slices.push_back(s);
+  }
+  box(0) = Interval(slices.front().lo(), slices.back().hi());
+  theta1.push_back(box(0).lo());  // where a slice at the floating-point resolution touches W
+  theta1.push_back(box(0).hi());
+  return withSpeeds(p, L, box, inside ? BoxClass::Inside : BoxClass::Boundary);
+}
+
 QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt) {
   const auto t0 = Clock::now();
   const VariableLayout L = layoutOf(p, k);
@@ -1043,6 +1115,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   const std::vector<int> vdims = vertexDims(p, k, L, D0);  // enclosed vertex by vertex: never split
   for (int i : vdims) relevant[i] = false;
   const std::vector<bool> moves_tip = jointsMovingTip(p.robot());  // the angles that decide W
+  // theta_1 matters only for W: resolved inside each box's classification, never split in the heap
+  const bool project_first = L.drop_first && moves_tip[0];
   std::priority_queue<Box> heap;
   // One box's evaluation, without shared state (workers run it in parallel): its class, the
   // value at its centre (for parameters enclosed vertex by vertex, the best of the vertices at
@@ -1054,12 +1128,24 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     Eigen::VectorXd c;
     double vc = std::numeric_limits<double>::quiet_NaN();
   };
-  auto evaluate = [&](VecX<Interval> b, int depth, double prune_below) {
+  auto evaluate = [&](VecX<Interval> b, int depth, double prune_below, std::vector<Interval> slices) {
     Evaluated e;
     if (!contractSpeeds(p, L, b)) return e;  // the box misses the speed ball
-    const BoxClass cls = classifyZ(p, L, b);
+    std::vector<double> theta1;
+    const BoxClass cls = project_first ? classifyOverFirst(p, L, b, slices, theta1) : classifyZ(p, L, b);
     if (cls == BoxClass::Outside) return e;
     e.c = centre(b);
+    if (project_first) {  // the first theta_1 candidate that puts the centre in W (a witness)
+      e.c(0) = theta1.front();
+      for (size_t i = 0; i < theta1.size() && i < 8; ++i) {
+        Eigen::VectorXd t = e.c;
+        t(0) = theta1[i];
+        if (inDomain(p, k, t)) {
+          e.c = t;
+          break;
+        }
+      }
+    }
     e.vc = quantityAt(p, k, e.c);
     if (!vdims.empty()) {
       const Eigen::VectorXd c0 = e.c;
@@ -1087,7 +1173,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     // boxes on the boundary of W alternate: the smear's choice, then the widest angle (which
     // resolves the classification)
     e.keep = true;
-    e.box = Box{b, u, (cls == BoxClass::Inside || depth % 2 == 0) ? split : -1, size, cls, depth};
+    e.box = Box{b, u, (cls == BoxClass::Inside || depth % 2 == 0) ? split : -1, size, cls, depth, std::move(slices)};
     return e;
   };
   // its result, with the shared state held: the witness candidate, then the box unless pruned
@@ -1096,7 +1182,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     if (e.keep && !(std::isfinite(e.box.upper) && e.box.upper <= best)) heap.push(std::move(e.box));
   };
   auto push = [&](const VecX<Interval>& b, int depth) {
-    Evaluated e = evaluate(b, depth, best);
+    Evaluated e = evaluate(b, depth, best, {});
     apply(e);
   };
   for (const Eigen::VectorXd& s : p.workspace->seeds(8)) {  // throws when W is empty
@@ -1136,15 +1222,22 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   int busy = 0;
   bool stop = unbounded;
   std::exception_ptr failure;
+  std::vector<Box> unsplittable;  // boxes at the floating-point resolution (their upper ends count in U)
+  double U_final = -kInf;
+  bool refined_at_final = false;
   auto worker = [&]() {
     std::unique_lock<std::mutex> lk(mu);
     while (!stop) {
       if (heap.empty()) {
-        if (busy == 0) break;  // nothing left anywhere: the witness is the supremum
+        if (busy == 0) {  // nothing left to split: the witness is the supremum, or the boxes at resolution decide
+          if (!unsplittable.empty() && !(best > 0.0 && U_final - best <= opt.rel_tol * U_final))
+            res.status = "time_limit";
+          break;
+        }
         cv.wait(lk);
         continue;
       }
-      double U = heap.top().upper;
+      double U = std::max(heap.top().upper, U_final);
       if (!inflight.empty()) U = std::max(U, *inflight.rbegin());
       if ((best > 0.0 && std::isfinite(U) && (U - best) <= opt.rel_tol * U) || (best == 0.0 && U <= 0.0)) break;
       if (since(t0) > opt.time_limit || cells >= opt.max_boxes) {
@@ -1177,10 +1270,12 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       }
       // split the widest side, widths of speeds and parameters scaled to those of the angles
       int dim = top.split;
+      if (dim == 0 && project_first) dim = -1;  // theta_1 is resolved by classifyOverFirst
       const bool widest = dim < 0;
       double wmax = -1.0;
       for (int i = 0; i < top.b.size() && widest; ++i) {
         if (top.b(i).lo() == top.b(i).hi()) continue;  // a fixed variable
+        if (i == 0 && project_first) continue;  // resolved by classifyOverFirst
         if (!relevant[i] && top.cls != BoxClass::Boundary) continue;  // the quantity does not depend on it
         // a box on the boundary of W x V: only theta and theta_dot decide its class, and wide
         // angles are what make enclosures infinite; parameters are split by their smear, or where
@@ -1198,13 +1293,36 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
         }
       }
       if (dim < 0) dim = 0;
-      const double mid = top.b(dim).mid();
-      if (!(mid > top.b(dim).lo() && mid < top.b(dim).hi())) {  // cannot split further
-        res.status = "time_limit";
-        res.note = "a box reached the floating-point resolution";
-        heap.push(top);
-        break;
+      auto splittable = [&](int d) {
+        const double m = top.b(d).mid();
+        return m > top.b(d).lo() && m < top.b(d).hi();
+      };
+      if (!splittable(dim)) {  // the choice is at the floating-point resolution: the widest side that is not
+        double w_alt = -1.0;
+        dim = -1;
+        for (int i = 0; i < top.b.size(); ++i) {
+          // theta_1 too: the classification's slices may not have resolved W yet
+          if (!splittable(i) || (i >= L.n + L.nv && !relevant[i])) continue;
+          const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
+          if (w > w_alt) {
+            w_alt = w;
+            dim = i;
+          }
+        }
       }
+      if (dim < 0) {  // no side can be split: the box stays, its upper end counting in U
+        unsplittable.push_back(top);
+        U_final = std::max(U_final, top.upper);
+        if (!refined_at_final && witness.size()) {  // the supremum is near: make sure the witness gets there
+          refined_at_final = true;
+          localAscent(p, k, witness, best);
+          RefineOptions ro;
+          ro.time_limit = 0.5;
+          refineWitness(p, k, witness, best, ro);
+        }
+        continue;
+      }
+      const double mid = top.b(dim).mid();
       VecX<Interval> a = top.b, b = top.b;
       a(dim) = Interval(top.b(dim).lo(), mid);
       b(dim) = Interval(mid, top.b(dim).hi());
@@ -1215,8 +1333,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       Evaluated ea, eb;
       std::exception_ptr err;
       try {
-        ea = evaluate(a, top.depth + 1, prune_below);
-        eb = evaluate(b, top.depth + 1, prune_below);
+        ea = evaluate(a, top.depth + 1, prune_below, top.slices);
+        eb = evaluate(b, top.depth + 1, prune_below, top.slices);
       } catch (...) {
         err = std::current_exception();
       }
@@ -1247,6 +1365,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     worker();
     for (std::thread& t : pool) t.join();
   }
+  const bool at_resolution = !unsplittable.empty();
+  for (Box& b : unsplittable) heap.push(std::move(b));  // the heap covers the domain again
   if (failure) std::rethrow_exception(failure);
   if (witness.size() == 0)
     throw InputError("no configuration of the workspace was found for " + res.key + "; expected a reachable W");
@@ -1272,6 +1392,13 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     else
       res.rel_gap = (res.upper > 0.0 && std::isfinite(res.upper)) ? (res.upper - res.lower) / res.upper : kInf;
     if (!std::isfinite(res.upper)) res.note = "no finite upper bound was reached within the limits";
+    if (at_resolution && res.note.empty()) res.note = "boxes reached the floating-point resolution";
+    // the last refinement of the witness may close a bracket that the loop left open (an
+    // upper end is a proof whenever it was reached; the tolerance is met or not by the pair)
+    if (res.status == "time_limit" && std::isfinite(res.upper) && res.rel_gap <= opt.rel_tol) {
+      res.status = "certified";
+      res.note = "closed by the final refinement of the witness";
+    }
   }
   res.seconds = since(t0);
   return res;

@@ -106,6 +106,15 @@ bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::
 // are not split along the others to resolve W.
 std::vector<bool> jointsMovingTip(const RobotModel& m);
 
+// The class of a z box against W x V for a quantity that does not depend on theta_1
+// (drop_first), i.e. of its projection along theta_1: Inside when some theta_1 of the box puts
+// every point of the other variables in W, Outside when none puts any. theta_1 is cut into
+// `slices` (in: a parent box's, or empty for all of box(0); out: those not proved outside W,
+// the others removing only points outside W) and box(0) shrinks to their hull. `theta1` gets
+// candidate values for the box's centre (an inside slice's middle first).
+BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box,
+                           std::vector<Interval>& slices, std::vector<double>& theta1);
+
 // Certified bracket of the supremum over the quantity's domain. Without uncertainty,
 // alpha_M1 and alpha_dC are exactly 0 (status certified, no cells).
 QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt);
