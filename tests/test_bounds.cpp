@@ -496,7 +496,7 @@ TEST_CASE("theta_1 slices keep every configuration of W and an inside slice is i
       VecX<Interval> out = box;
       std::vector<Interval> slices;
       std::vector<double> theta1;
-      const BoxClass c = classifyOverFirst(s.bp, L, out, slices, theta1);
+      const BoxClass c = classifyOverFirst(s.bp, L, out, slices, theta1, jointsMovingTip(s.m));
       ++classes[static_cast<int>(c)];
       INFO(path << " box " << t << " class " << static_cast<int>(c) << ", " << slices.size() << " slices");
       for (const Interval& sl : slices) CHECK((sl.lo() >= out(0).lo() && sl.hi() <= out(0).hi()));

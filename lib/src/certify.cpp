@@ -1020,15 +1020,17 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
 // only in theta_1 would each carry the same enclosure. `slices` (in: the parent's, empty for
 // the whole of box(0); out: the box's) are bisected breadth first until one is proved inside W
 // (then every point of the other variables has a theta_1 in W), or they are as narrow as the
-// box's other angles, or a budget of classifications is spent; slices proved outside W go
+// box's other angles that move the tip, or a budget of classifications is spent; slices proved outside W go
 // (exact: only points outside W are removed) and box(0) shrinks to the hull of the others.
 // A box passes its slices to its halves, so the refinement goes on over the generations.
 // `theta1` gets the middles of the slices, the inside one first: candidates for the centre.
 BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box,
-                           std::vector<Interval>& slices, std::vector<double>& theta1) {
+                           std::vector<Interval>& slices, std::vector<double>& theta1,
+                           const std::vector<bool>& moves_tip) {
   constexpr int kMaxCalls = 64, kMaxSlices = 32;
-  double wmin = 0.0;
-  for (int i = 1; i < L.n; ++i) wmin = std::max(wmin, box(i).width());
+  double wmin = 0.0;  // as narrow as the other angles that move the tip (jointsMovingTip)
+  for (int i = 1; i < L.n; ++i)
+    if (moves_tip[i]) wmin = std::max(wmin, box(i).width());
   std::deque<Interval> pending;
   if (slices.empty()) {
     pending.push_back(box(0));
@@ -1132,7 +1134,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     Evaluated e;
     if (!contractSpeeds(p, L, b)) return e;  // the box misses the speed ball
     std::vector<double> theta1;
-    const BoxClass cls = project_first ? classifyOverFirst(p, L, b, slices, theta1) : classifyZ(p, L, b);
+    const BoxClass cls = project_first ? classifyOverFirst(p, L, b, slices, theta1, moves_tip) : classifyZ(p, L, b);
     if (cls == BoxClass::Outside) return e;
     e.c = centre(b);
     if (project_first) {  // the first theta_1 candidate that puts the centre in W (a witness)

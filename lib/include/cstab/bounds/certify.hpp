@@ -111,9 +111,11 @@ std::vector<bool> jointsMovingTip(const RobotModel& m);
 // every point of the other variables in W, Outside when none puts any. theta_1 is cut into
 // `slices` (in: a parent box's, or empty for all of box(0); out: those not proved outside W,
 // the others removing only points outside W) and box(0) shrinks to their hull. `theta1` gets
-// candidate values for the box's centre (an inside slice's middle first).
+// candidate values for the box's centre (an inside slice's middle first). Slices are cut until
+// they are as narrow as the other angles that move the tip (`moves_tip`, from jointsMovingTip).
 BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box,
-                           std::vector<Interval>& slices, std::vector<double>& theta1);
+                           std::vector<Interval>& slices, std::vector<double>& theta1,
+                           const std::vector<bool>& moves_tip);
 
 // Certified bracket of the supremum over the quantity's domain. Without uncertainty,
 // alpha_M1 and alpha_dC are exactly 0 (status certified, no cells).
