@@ -495,6 +495,62 @@ Eigen::VectorXd centre(const VecX<Interval>& b) {
   return c;
 }
 
+// The variables of a box as interval duals. Only the sides that vary get a derivative slot
+// (slot[i], or -1): a fixed variable, or one the quantity does not depend on (theta_1, theta_n
+// of VariableLayout), is a constant, so that each operation carries only the live derivatives.
+struct DualSlots {
+  std::vector<int> slot;
+  int count = 0;
+  Interval deriv(const IDual& x, int i) const { return slot[i] < 0 ? Interval(0.0) : x.deriv(slot[i]); }
+};
+DualSlots dualSlots(const VariableLayout& L, const VecX<Interval>& box, bool all = false) {
+  DualSlots S;
+  S.slot.assign(box.size(), -1);
+  for (int i = 0; i < static_cast<int>(box.size()); ++i) {
+    const bool fixed = box(i).lo() == box(i).hi() || (L.drop_first && i == 0) || (L.drop_last && i == L.n - 1);
+    if (all || !fixed) S.slot[i] = S.count++;
+  }
+  return S;
+}
+VecX<IDual> dualsOver(const VecX<Interval>& box, const DualSlots& S) {
+  VecX<IDual> Z(box.size());
+  for (Eigen::Index i = 0; i < box.size(); ++i)
+    Z(i) = S.slot[i] < 0 ? IDual(box(i)) : IDual::variable(box(i), S.slot[i], S.count);
+  return Z;
+}
+
+// A box's centre C (point intervals) and offsets T = box - C, for the mean-value forms
+// f(z) in f(C) + sum_i df/dz_i(box) T_i. T_i is [0, 0] for a fixed variable.
+struct Centred {
+  VecX<Interval> C, T;
+};
+Centred centredOffsets(const VecX<Interval>& box) {
+  const Eigen::VectorXd c = centre(box);
+  Centred out{VecX<Interval>(box.size()), VecX<Interval>(box.size())};
+  for (Eigen::Index i = 0; i < box.size(); ++i) {
+    out.C(i) = Interval(c(i));
+    out.T(i) = box(i) - out.C(i);
+  }
+  return out;
+}
+bool isZero(const Interval& t) { return t.lo() == 0.0 && t.hi() == 0.0; }
+
+// A matrix of interval duals in N variables as its value and its partial derivatives D_i.
+struct SplitDual {
+  IMatrix value;
+  std::vector<IMatrix> D;
+};
+SplitDual splitDual(const MatX<IDual>& GD, const DualSlots& S) {
+  const int N = static_cast<int>(S.slot.size());
+  SplitDual out{IMatrix(GD.rows(), GD.cols()), std::vector<IMatrix>(N, IMatrix(GD.rows(), GD.cols()))};
+  for (Eigen::Index a = 0; a < GD.rows(); ++a)
+    for (Eigen::Index b = 0; b < GD.cols(); ++b) {
+      out.value(a, b) = GD(a, b).v;
+      for (int i = 0; i < N; ++i) out.D[i](a, b) = S.deriv(GD(a, b), i);
+    }
+  return out;
+}
+
 // det(J) at a point in interval arithmetic (Gaussian elimination, partial pivoting on the
 // midpoints); an interval that contains 0 means "sign unknown".
 Interval detAt(const RobotModel& m, const Eigen::VectorXd& q) {
@@ -672,24 +728,22 @@ bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::
   const int N = L.size();
   if (N > kMaxDual || z.size() != N) return false;
   if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) return false;
-  VecX<IDual> Z(N);
-  for (int i = 0; i < N; ++i) Z(i) = IDual::variable(Interval(z(i)), i, N);
-  MatX<IDual> GD;
+  VecX<Interval> zb(N);
+  for (int i = 0; i < N; ++i) zb(i) = Interval(z(i));
+  SplitDual S;
   try {
-    GD = gMatrix<IDual>(p, k, L, Z);
+    const DualSlots slots = dualSlots(L, zb, true);  // a point: every derivative is wanted
+    S = splitDual(gMatrix<IDual>(p, k, L, dualsOver(zb, slots)), slots);
   } catch (const std::domain_error&) {
     return false;
   }
-  const Eigen::Index n = GD.rows();
-  G.resize(n, n);
-  dG.assign(N, Eigen::MatrixXd(n, n));
-  for (Eigen::Index a = 0; a < n; ++a)
-    for (Eigen::Index b = 0; b < n; ++b) {
-      G(a, b) = GD(a, b).v.mid();
-      for (int i = 0; i < N; ++i) dG[i](a, b) = GD(a, b).deriv(i).mid();
-    }
-  G = 0.5 * (G + G.transpose());
-  for (Eigen::MatrixXd& D : dG) D = 0.5 * (D + D.transpose());
+  auto mid = [](const IMatrix& A) {
+    Eigen::MatrixXd out = A.unaryExpr([](const Interval& x) { return x.mid(); });
+    return Eigen::MatrixXd(0.5 * (out + out.transpose()));
+  };
+  G = mid(S.value);
+  dG.clear();
+  for (const IMatrix& D : S.D) dG.push_back(mid(D));
   return G.allFinite();
 }
 
@@ -741,9 +795,15 @@ std::vector<int> vertexDims(const BoundsProblem& p, QuantityKind k, const Variab
   if (static_cast<int>(out.size()) > kMaxVertexDims) out.clear();
   return out;
 }
+// Vertex `mask` of the box's sides `dims` (bit j: the upper end of side dims[j]): of a box, or
+// of a point z of the box (the other coordinates kept).
 VecX<Interval> vertexOf(VecX<Interval> b, const std::vector<int>& dims, unsigned mask) {
   for (size_t j = 0; j < dims.size(); ++j) b(dims[j]) = Interval((mask >> j) & 1u ? b(dims[j]).hi() : b(dims[j]).lo());
   return b;
+}
+Eigen::VectorXd vertexOf(Eigen::VectorXd z, const VecX<Interval>& b, const std::vector<int>& dims, unsigned mask) {
+  for (size_t j = 0; j < dims.size(); ++j) z(dims[j]) = (mask >> j) & 1u ? b(dims[j]).hi() : b(dims[j]).lo();
+  return z;
 }
 // the smaller of two upper bounds, ignoring one that is NaN
 double tighter(double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b); }
@@ -806,20 +866,14 @@ double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VecX<Interval
 // sigma_max(M-bar - M_pi) over the box (first order; at the vertices of the parameter box
 // when the model is affine in pi there, sigma_max of an affine matrix being convex)
 double sigmaMaxDeltaM(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
-  VecX<Interval> q = box.head(L.n);
-  q(0) = Interval(0.0);  // M does not depend on theta_1
-  const VecX<Interval> pi_box = box.tail(L.np);
-  std::vector<int> V;
-  if (p.uncertainty->affineOver(pi_box))
-    for (int i = 0; i < L.np; ++i)
-      if (pi_box(i).lo() != pi_box(i).hi()) V.push_back(i);
-  if (static_cast<int>(V.size()) > kMaxVertexDims) V.clear();
+  const std::vector<int> V = vertexDims(p, QuantityKind::AlphaM2, L, box);  // M1's layout is M2's
   const std::vector<BodyParams<Interval>> nom = nominalBodies<Interval>(p.robot());
   double smax = -kInf;
-  const unsigned count = V.empty() ? 1u : (1u << V.size());
-  for (unsigned mask = 0; mask < count; ++mask) {
-    const VecX<Interval> pi = V.empty() ? pi_box : vertexOf(pi_box, V, mask);
-    const std::vector<BodyParams<Interval>> act = p.uncertainty->bodies<Interval>(p.robot(), pi);
+  for (unsigned mask = 0; mask < (1u << V.size()); ++mask) {
+    const VecX<Interval> z = vertexOf(box, V, mask);
+    VecX<Interval> q = z.head(L.n);
+    if (L.drop_first) q(0) = Interval(0.0);
+    const std::vector<BodyParams<Interval>> act = p.uncertainty->bodies<Interval>(p.robot(), VecX<Interval>(z.tail(L.np)));
     std::vector<BodyParams<Interval>> diff = nom;
     for (size_t i = 0; i < diff.size(); ++i) diff[i] = {nom[i].m - act[i].m, nom[i].h - act[i].h, nom[i].I_O - act[i].I_O};
     smax = std::max(smax, sigmaMaxBracket(massMatrixLocal(p.robot(), q, diff)).hi());
@@ -835,38 +889,29 @@ double sigmaMaxDeltaM(const BoundsProblem& p, const VariableLayout& L, const Vec
 // first order in the width, but with a small constant where the ratio bound is O(1).
 double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, double lmin) {
   const int N = L.size();
-  if (N > kMaxDual || !(lmin > 0.0)) return kInf;
+  const DualSlots slots = dualSlots(L, box);
+  if (slots.count > kMaxDual || !(lmin > 0.0)) return kInf;
   const RobotModel& m = p.robot();
-  VecX<IDual> Z(N);
-  for (int i = 0; i < N; ++i) Z(i) = IDual::variable(box(i), i, N);
+  const VecX<IDual> Z = dualsOver(box, slots);
   VecX<IDual> qd = Z.head(L.n);
-  qd(0) = IDual(Interval(0.0));  // M does not depend on theta_1
-  const MatX<IDual> Mbar = massMatrixLocal(m, qd, nominalBodies<IDual>(m));
-  const MatX<IDual> Mpi = massMatrixLocal(m, qd, p.uncertainty->bodies<IDual>(m, VecX<IDual>(Z.tail(L.np))));
-  const Eigen::VectorXd c = centre(box);
-  VecX<Interval> C(N);
-  for (int i = 0; i < N; ++i) C(i) = Interval(c(i));
-  VecX<Interval> qc = C.head(L.n);
-  qc(0) = Interval(0.0);
+  if (L.drop_first) qd(0) = IDual(Interval(0.0));
+  const SplitDual Mbar = splitDual(massMatrixLocal(m, qd, nominalBodies<IDual>(m)), slots);
+  const SplitDual Mpi = splitDual(massMatrixLocal(m, qd, p.uncertainty->bodies<IDual>(m, VecX<IDual>(Z.tail(L.np)))), slots);
+  const Centred ct = centredOffsets(box);
+  VecX<Interval> qc = ct.C.head(L.n);
+  if (L.drop_first) qc(0) = Interval(0.0);
   const IMatrix Mbar_c = massMatrixLocal(m, qc, nominalBodies<Interval>(m));
-  const IMatrix Mpi_c = massMatrixLocal(m, qc, p.uncertainty->bodies<Interval>(m, VecX<Interval>(C.tail(L.np))));
+  const IMatrix Mpi_c = massMatrixLocal(m, qc, p.uncertainty->bodies<Interval>(m, VecX<Interval>(ct.C.tail(L.np))));
   const IMatrix W = solvePreconditioned<Interval>(Mpi_c, Mbar_c);  // throws if M_pi(c) is not proved regular
   const Eigen::Index n = W.rows();
   IMatrix Xc = W;
   for (Eigen::Index i = 0; i < n; ++i) Xc(i, i) -= Interval(1.0);
   IMatrix K = IMatrix::Constant(n, n, Interval(0.0));
   for (int i = 0; i < N; ++i) {
-    const Interval t = box(i) - C(i);
-    if (t.lo() == 0.0 && t.hi() == 0.0) continue;
-    IMatrix Db(n, n), Dp(n, n);
+    if (isZero(ct.T(i))) continue;
+    const IMatrix DpW = mul(Mpi.D[i], W);
     for (Eigen::Index a = 0; a < n; ++a)
-      for (Eigen::Index b = 0; b < n; ++b) {
-        Db(a, b) = Mbar(a, b).deriv(i);
-        Dp(a, b) = Mpi(a, b).deriv(i);
-      }
-    const IMatrix DpW = mul(Dp, W);
-    for (Eigen::Index a = 0; a < n; ++a)
-      for (Eigen::Index b = 0; b < n; ++b) K(a, b) += (Db(a, b) - DpW(a, b)) * t;
+      for (Eigen::Index b = 0; b < n; ++b) K(a, b) += (Mbar.D[i](a, b) - DpW(a, b)) * ct.T(i);
   }
   const Interval r = sigmaMaxBracket(Xc) + sigmaMaxBracket(K) / Interval(lmin);
   return r.hi();
@@ -892,15 +937,11 @@ namespace {
 double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                               const Eigen::VectorXd* coulomb_sign, int* split_dim) {
   const int N = L.size();
-  VecX<IDual> Z(N);
-  for (int i = 0; i < N; ++i) Z(i) = IDual::variable(box(i), i, N);
-  const VecX<IDual> vd = normVector<IDual>(p, k, L, Z, coulomb_sign);
-  const Eigen::VectorXd c = centre(box);
-  VecX<Interval> C(N), T(N);
-  for (int i = 0; i < N; ++i) {
-    C(i) = Interval(c(i));
-    T(i) = box(i) - C(i);
-  }
+  const DualSlots slots = dualSlots(L, box);
+  const VecX<IDual> vd = normVector<IDual>(p, k, L, dualsOver(box, slots), coulomb_sign);
+  const Centred ct = centredOffsets(box);
+  const VecX<Interval>& C = ct.C;
+  const VecX<Interval>& T = ct.T;
   const VecX<Interval> vc = normVector<Interval>(p, k, L, C, coulomb_sign);
   const Eigen::Index nv = vd.size();
   VecX<Interval> v(nv);
@@ -908,7 +949,7 @@ double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const Vari
   for (Eigen::Index j = 0; j < nv; ++j) {
     Interval mv = vc(j);
     for (int i = 0; i < N; ++i)
-      if (!(T(i).lo() == 0.0 && T(i).hi() == 0.0)) mv += vd(j).deriv(i) * T(i);
+      if (!isZero(T(i))) mv += slots.deriv(vd(j), i) * T(i);
     const Interval& nat = vd(j).v;  // both enclose v_j over the box: so does their intersection
     v(j) = Interval(std::max(mv.lo(), nat.lo()), std::min(mv.hi(), nat.hi()));
     if (v(j).lo() > v(j).hi()) v(j) = mv;  // disjoint only through a bug elsewhere; the self-check will tell
@@ -917,9 +958,9 @@ double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const Vari
   }
   double smax = -1.0;
   for (int i = 0; i < N; ++i) {
-    if (T(i).lo() == 0.0 && T(i).hi() == 0.0) continue;
+    if (isZero(T(i))) continue;
     Interval dg(0.0);
-    for (Eigen::Index j = 0; j < nv; ++j) dg += Interval(2.0) * v(j) * vd(j).deriv(i);
+    for (Eigen::Index j = 0; j < nv; ++j) dg += Interval(2.0) * v(j) * slots.deriv(vd(j), i);
     g += dg * T(i);
     const double sm = dg.mag() * box(i).width();  // the smear of v^T v along z_i
     if (split_dim && sm > smax) {
@@ -934,7 +975,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
                  bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign) {
   if (split_dim) *split_dim = -1;
   const int N = L.size();
-  if (N > kMaxDual) second_order = false;
+  if (dualSlots(L, box).count > kMaxDual) second_order = false;
   if (!coulomb_sign && coulombStraddles(p, L, box)) second_order = false;
   double lam = kInf;
   try {
@@ -943,17 +984,11 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
     } else if (!second_order) {
       lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box, coulomb_sign)).max_upper;
     } else {
-      VecX<IDual> Z(N);
-      for (int i = 0; i < N; ++i) Z(i) = IDual::variable(box(i), i, N);
-      const MatX<IDual> GD = gMatrix<IDual>(p, k, L, Z, coulomb_sign);
-      const Eigen::Index n = GD.rows();
-      IMatrix Gbox(n, n);
-      std::vector<IMatrix> D(N, IMatrix(n, n));
-      for (Eigen::Index a = 0; a < n; ++a)
-        for (Eigen::Index b = 0; b < n; ++b) {
-          Gbox(a, b) = GD(a, b).v;
-          for (int i = 0; i < N; ++i) D[i](a, b) = GD(a, b).deriv(i);
-        }
+      const DualSlots slots = dualSlots(L, box);
+      const SplitDual GD = splitDual(gMatrix<IDual>(p, k, L, dualsOver(box, slots), coulomb_sign), slots);
+      const IMatrix& Gbox = GD.value;
+      const std::vector<IMatrix>& D = GD.D;
+      const Eigen::Index n = Gbox.rows();
       lam = n == 1 ? Gbox(0, 0).hi() : symmetricEigenvalueBounds(Gbox).max_upper;
       if (split_dim) {  // the variable whose uncertainty smears G the most (width x |dG/dz_i|)
         double smax = -1.0;
@@ -969,14 +1004,9 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           }
         }
       }
-      const Eigen::VectorXd c = centre(box);
-      VecX<Interval> C(N), T(N);
-      for (int i = 0; i < N; ++i) {
-        C(i) = Interval(c(i));
-        T(i) = box(i) - C(i);
-      }
-      const IMatrix Gc = gMatrix<Interval>(p, k, L, C, coulomb_sign);
-      lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, T));
+      const Centred ct = centredOffsets(box);
+      const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C, coulomb_sign);
+      lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
     }
   } catch (const std::domain_error&) {
     // an interval pivot or divisor contained 0 somewhere: keep whatever bound was formed
@@ -1152,9 +1182,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     if (!vdims.empty()) {
       const Eigen::VectorXd c0 = e.c;
       for (unsigned mask = 0; mask < (1u << vdims.size()); ++mask) {
-        Eigen::VectorXd cv = c0;
-        for (size_t j = 0; j < vdims.size(); ++j)
-          cv(vdims[j]) = (mask >> j) & 1u ? b(vdims[j]).hi() : b(vdims[j]).lo();
+        const Eigen::VectorXd cv = vertexOf(c0, b, vdims, mask);
         const double v = quantityAt(p, k, cv);
         if (v > e.vc) {
           e.vc = v;
