@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <cmath>
 #include <random>
 
@@ -149,8 +150,10 @@ TEST_CASE("the planar problems close every bracket to 1e-6", "[bounds][tightness
 
 // The enclosure itself, box by box: random sub-boxes of the domain (sides from 1e-4 to 1 of
 // the domain's), random points in each; no point may exceed the box's upper bound. With the
-// test-only shrink the same check must fail.
-bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, double max_exp = 0.0, double min_exp = -4.0) {
+// test-only shrink the same check must fail. `enough` is passed on: +inf lets every enclosure
+// stop at its first bound, which must hold as well.
+bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, double max_exp = 0.0, double min_exp = -4.0,
+                    double enough = -std::numeric_limits<double>::infinity()) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const VecX<Interval> D = domainBox(bp, k);
@@ -161,7 +164,7 @@ bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, doub
       const double side = D(i).hi() - D(i).lo(), w = side * scale, lo = D(i).lo() + (side - w) * u01(rng);
       b(i) = Interval(lo, std::max(lo, std::min(D(i).hi(), lo + w)));
     }
-    const double up = upperOverBox(bp, k, b);
+    const double up = upperOverBox(bp, k, b, true, nullptr, enough);
     for (int j = 0; j < 50; ++j) {
       Eigen::VectorXd z(D.size());
       for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
@@ -191,6 +194,7 @@ TEST_CASE("box enclosures hold random points of their boxes; a shrunk enclosure 
       INFO(path << " " << quantityKey(k));
       CHECK(enclosuresHold(s.bp, k, 11));
       CHECK(enclosuresHold(s.bp, k, 12, -3.0, -7.0));
+      CHECK(enclosuresHold(s.bp, k, 13, 0.0, -4.0, std::numeric_limits<double>::infinity()));  // first bounds only
       testing::setEnclosureShrink(0.01);  // 1 % too small: some (small, tight) box must show it
       CHECK_FALSE(enclosuresHold(s.bp, k, 12, -3.0, -7.0));
       testing::setEnclosureShrink(0.0);

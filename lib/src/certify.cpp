@@ -809,7 +809,8 @@ Eigen::VectorXd vertexOf(Eigen::VectorXd z, const VecX<Interval>& b, const std::
 double tighter(double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b); }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                 bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign = nullptr);
+                 bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign = nullptr,
+                 double enough = -kInf);
 
 // The branches of the Coulomb law over the box, one sign vector each (alpha_dC with friction):
 // sign(theta_dot_j) is +1, -1 or, at rest, any value of [-1, 1]. The quantity is a norm of a
@@ -842,19 +843,19 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const Varia
 // allows it (exact: the supremum over those parameters is at a vertex), without the test-only
 // shrink
 double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order,
-                     int* split_dim) {
+                     int* split_dim, double enough = -kInf) {
   const VariableLayout L = layoutOf(p, k);
   const std::vector<int> V = vertexDims(p, k, L, box);
   const std::vector<Eigen::VectorXd> branches = k == QuantityKind::AlphaDC ? coulombBranches(p, L, box)
                                                                            : std::vector<Eigen::VectorXd>{};
-  if (V.empty() && branches.empty()) return upperCore(p, k, L, box, second_order, split_dim);
+  if (V.empty() && branches.empty()) return upperCore(p, k, L, box, second_order, split_dim, nullptr, enough);
   double u = -kInf;
   const size_t nb = std::max<size_t>(branches.size(), 1);
   for (unsigned mask = 0; mask < (1u << V.size()); ++mask)
     for (size_t b = 0; b < nb; ++b) {
       int sd = -1;
       const double uv = upperCore(p, k, L, vertexOf(box, V, mask), second_order, &sd,
-                                  branches.empty() ? nullptr : &branches[b]);
+                                  branches.empty() ? nullptr : &branches[b], enough);
       if (!(uv <= u)) {  // also takes a NaN or +inf
         u = uv;
         if (split_dim) *split_dim = sd;
@@ -919,9 +920,9 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
 }  // namespace
 
 double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order,
-                    int* split_dim) {
+                    int* split_dim, double enough) {
   if (split_dim) *split_dim = -1;
-  const double u = upperUnshrunk(p, k, box, second_order, split_dim);
+  const double u = upperUnshrunk(p, k, box, second_order, split_dim, enough);
   const double shrink = g_enclosure_shrink.load(std::memory_order_relaxed);
   return (shrink != 0.0 && std::isfinite(u)) ? u * (1.0 - shrink) : u;  // test-only breakage
 }
@@ -972,7 +973,7 @@ double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const Vari
 }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                 bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign) {
+                 bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign, double enough) {
   if (split_dim) *split_dim = -1;
   const int N = L.size();
   if (dualSlots(L, box).count > kMaxDual) second_order = false;
@@ -1004,9 +1005,11 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           }
         }
       }
-      const Centred ct = centredOffsets(box);
-      const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C, coulomb_sign);
-      lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
+      if (!(phiUpper(phiOf(k), lam) <= enough)) {  // else the first-order bound settles the box
+        const Centred ct = centredOffsets(box);
+        const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C, coulomb_sign);
+        lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
+      }
     }
   } catch (const std::domain_error&) {
     // an interval pivot or divisor contained 0 somewhere: keep whatever bound was formed
@@ -1018,7 +1021,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       }
     }
   }
-  if (k == QuantityKind::AlphaM1 && L.np) {
+  if (k == QuantityKind::AlphaM1 && L.np && !(phiUpper(phiOf(k), std::isnan(lam) ? kInf : lam) <= enough)) {
     // sigma_max(M_pi^-1 (M-bar - M_pi)) <= sigma_max(M-bar - M_pi) / lambda_min(M_pi) = sigma_max(M-bar
     // - M_pi) alpha_M2: finite as soon as lambda_min(M_pi) > 0 is proved, long before the solve
     // above closes on wide boxes; both factors at the vertices of the parameter box where the
@@ -1191,7 +1194,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       }
     }
     int split = -1;
-    const double u = upperOverBox(p, k, b, opt.second_order, &split);
+    const double u = upperOverBox(p, k, b, opt.second_order, &split, std::max(prune_below, e.vc));
     // self-check: an enclosure of the box must hold the value at its centre (in or out of W).
     // A sound enclosure never fails this; a broken one (a bug, or the test-only shrink) does.
     if (std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)

@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -89,9 +90,10 @@ bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k);
 // Rigorous upper bound of the quantity over a box of z (ignoring W: valid on the whole box).
 // With split_dim, also suggests the variable to bisect (largest width x |dG/dz_i|; -1 if none,
-// -2 for the widest side with the parameters included).
+// -2 for the widest side with the parameters included). A caller that will drop the box when the
+// bound is at most `enough` lets the enclosure stop at the first of its bounds that is.
 double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order = true,
-                    int* split_dim = nullptr);
+                    int* split_dim = nullptr, double enough = -std::numeric_limits<double>::infinity());
 
 // The symmetric matrix G(z) whose lambda_max gives the quantity (a monotone function of it, see
 // docs/bounds.md), and its partial derivatives dG/dz_i, at a point: floating point, from
