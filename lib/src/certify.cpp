@@ -23,6 +23,7 @@
 #include <limits>
 #include <mutex>
 #include <queue>
+#include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -482,13 +483,6 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   return r.hi();
 }
 
-bool coulombStraddles(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
-  if (L.nv == 0 || !p.uncertain()) return false;
-  for (int i = 0; i < L.nv; ++i)
-    if (box(L.n + i).contains_zero()) return true;  // sign(theta_dot) may jump inside the box
-  return false;
-}
-
 Eigen::VectorXd centre(const VecX<Interval>& b) {
   Eigen::VectorXd c(b.size());
   for (int i = 0; i < b.size(); ++i) c(i) = b(i).mid();
@@ -644,8 +638,11 @@ bool contractSpeeds(const BoundsProblem& p, const VariableLayout& L, VecX<Interv
   return true;
 }
 
+double quantityAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z);
+bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z);
+
 // Heuristic local ascent from a witness, staying in the domain (coordinate steps, shrinking).
-void localAscent(const BoundsProblem& p, QuantityKind k, Eigen::VectorXd& z, double& v) {
+void localAscent(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, Eigen::VectorXd& z, double& v) {
   double step = 1e-2;
   for (int it = 0; it < 2000 && step > 1e-13; ++it) {
     bool improved = false;
@@ -653,8 +650,8 @@ void localAscent(const BoundsProblem& p, QuantityKind k, Eigen::VectorXd& z, dou
       for (double s : {step, -step}) {
         Eigen::VectorXd t = z;
         t(i) += s;
-        if (!inDomain(p, k, t)) continue;
-        const double tv = quantityAt(p, k, t);
+        if (!inDomain(p, L, t)) continue;
+        const double tv = quantityAt(p, k, L, t);
         if (std::isfinite(tv) && tv > v) {
           v = tv;
           z = t;
@@ -708,8 +705,9 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   return L;
 }
 
-double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z) {
-  const VariableLayout L = layoutOf(p, k);
+namespace {
+// quantityAt and inDomain for a layout computed once (certifyQuantity's hot path)
+double quantityAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z) {
   if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) return 0.0;  // by definition
   const Eigen::MatrixXd G = gMatrix<double>(p, k, L, z);
   double lam;
@@ -720,6 +718,21 @@ double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd&
     lam = es.eigenvalues().maxCoeff();
   }
   return phiValue(phiOf(k), lam);
+}
+bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z) {
+  if (!p.workspace->contains(z.head(L.n))) return false;
+  if (L.nv && z.segment(L.n, L.nv).norm() > p.workspace->maxJointSpeed()) return false;
+  if (L.np) {
+    const VecX<Interval> P = p.uncertainty->box();
+    for (int i = 0; i < L.np; ++i)
+      if (!P(i).contains(z(L.n + L.nv + i))) return false;
+  }
+  return true;
+}
+}  // namespace
+
+double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z) {
+  return quantityAt(p, k, layoutOf(p, k), z);
 }
 
 bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z, Eigen::MatrixXd& G,
@@ -748,15 +761,7 @@ bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::
 }
 
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z) {
-  const VariableLayout L = layoutOf(p, k);
-  if (!p.workspace->contains(z.head(L.n))) return false;
-  if (L.nv && z.segment(L.n, L.nv).norm() > p.workspace->maxJointSpeed()) return false;
-  if (L.np) {
-    const VecX<Interval> P = p.uncertainty->box();
-    for (int i = 0; i < L.np; ++i)
-      if (!P(i).contains(z(L.n + L.nv + i))) return false;
-  }
-  return true;
+  return inDomain(p, layoutOf(p, k), z);
 }
 
 VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k) {
@@ -842,9 +847,8 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const Varia
 // sup over the box of the quantity, vertex by vertex of the parameter box where vertexDims
 // allows it (exact: the supremum over those parameters is at a vertex), without the test-only
 // shrink
-double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order,
-                     int* split_dim, double enough = -kInf) {
-  const VariableLayout L = layoutOf(p, k);
+double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
+                     bool second_order, int* split_dim, double enough = -kInf) {
   const std::vector<int> V = vertexDims(p, k, L, box);
   const std::vector<Eigen::VectorXd> branches = k == QuantityKind::AlphaDC ? coulombBranches(p, L, box)
                                                                            : std::vector<Eigen::VectorXd>{};
@@ -919,12 +923,19 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
 }
 }  // namespace
 
-double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order,
-                    int* split_dim, double enough) {
+namespace {
+double upperOverBox(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
+                    bool second_order, int* split_dim, double enough) {
   if (split_dim) *split_dim = -1;
-  const double u = upperUnshrunk(p, k, box, second_order, split_dim, enough);
+  const double u = upperUnshrunk(p, k, L, box, second_order, split_dim, enough);
   const double shrink = g_enclosure_shrink.load(std::memory_order_relaxed);
   return (shrink != 0.0 && std::isfinite(u)) ? u * (1.0 - shrink) : u;  // test-only breakage
+}
+}  // namespace
+
+double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>& box, bool second_order,
+                    int* split_dim, double enough) {
+  return upperOverBox(p, k, layoutOf(p, k), box, second_order, split_dim, enough);
 }
 
 namespace {
@@ -977,7 +988,6 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   if (split_dim) *split_dim = -1;
   const int N = L.size();
   if (dualSlots(L, box).count > kMaxDual) second_order = false;
-  if (!coulomb_sign && coulombStraddles(p, L, box)) second_order = false;
   double lam = kInf;
   try {
     if (second_order && isVectorNorm(k)) {
@@ -1028,7 +1038,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
     // model is affine there
     try {
       int m2_split = -1;  // where the solve above failed, split where lambda_min(M_pi) is smeared most
-      const double m2 = upperUnshrunk(p, QuantityKind::AlphaM2, box, second_order, &m2_split);
+      const double m2 = upperUnshrunk(p, QuantityKind::AlphaM2, L, box, second_order, &m2_split);  // M2's layout is M1's
       // while lambda_min(M_pi) > 0 is not proved, split where it is smeared most; after that the
       // solve's failure is the widths of theta and pi together: the widest side
       if (split_dim && *split_dim < 0) *split_dim = std::isfinite(m2) ? kSplitWidestAll : m2_split;
@@ -1134,8 +1144,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   Eigen::VectorXd witness;
   // z as a witness candidate; v is its value when the caller has it already
   auto consider = [&](const Eigen::VectorXd& z, double v = std::numeric_limits<double>::quiet_NaN()) {
-    if (!inDomain(p, k, z)) return;
-    if (std::isnan(v)) v = quantityAt(p, k, z);
+    if (!inDomain(p, L, z)) return;
+    if (std::isnan(v)) v = quantityAt(p, k, L, z);
     if (!std::isfinite(v)) return;  // a floating-point singular J proves nothing: the boxes decide
     if (v > best || witness.size() == 0) {
       best = v;
@@ -1175,18 +1185,18 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       for (size_t i = 0; i < theta1.size() && i < 8; ++i) {
         Eigen::VectorXd t = e.c;
         t(0) = theta1[i];
-        if (inDomain(p, k, t)) {
+        if (inDomain(p, L, t)) {
           e.c = t;
           break;
         }
       }
     }
-    e.vc = quantityAt(p, k, e.c);
+    e.vc = quantityAt(p, k, L, e.c);
     if (!vdims.empty()) {
       const Eigen::VectorXd c0 = e.c;
       for (unsigned mask = 0; mask < (1u << vdims.size()); ++mask) {
         const Eigen::VectorXd cv = vertexOf(c0, b, vdims, mask);
-        const double v = quantityAt(p, k, cv);
+        const double v = quantityAt(p, k, L, cv);
         if (v > e.vc) {
           e.vc = v;
           e.c = cv;
@@ -1194,7 +1204,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       }
     }
     int split = -1;
-    const double u = upperOverBox(p, k, b, opt.second_order, &split, std::max(prune_below, e.vc));
+    const double u = upperOverBox(p, k, L, b, opt.second_order, &split, std::max(prune_below, e.vc));
     // self-check: an enclosure of the box must hold the value at its centre (in or out of W).
     // A sound enclosure never fails this; a broken one (a bug, or the test-only shrink) does.
     if (std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
@@ -1234,7 +1244,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       consider(z);
     }
   }
-  if (witness.size()) localAscent(p, k, witness, best);
+  if (witness.size()) localAscent(p, k, L, witness, best);
   bool unbounded = false;
   auto trySingular = [&]() {
     if (k == QuantityKind::AlphaJI && witness.size() && !unbounded && proveSingularNear(p, L, witness)) unbounded = true;
@@ -1258,6 +1268,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   std::vector<Box> unsplittable;  // boxes at the floating-point resolution (their upper ends count in U)
   double U_final = -kInf;
   bool refined_at_final = false;
+  long next_climb = 1024;
   auto worker = [&]() {
     std::unique_lock<std::mutex> lk(mu);
     while (!stop) {
@@ -1279,7 +1290,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       }
       if (k == QuantityKind::AlphaJI && !std::isfinite(U) && best > 10.0 * best_at_last_try) {
         best_at_last_try = best;  // the witness moved towards a singularity: try to prove one
-        localAscent(p, k, witness, best);
+        localAscent(p, k, L, witness, best);
         trySingular();
         if (unbounded) break;
       }
@@ -1348,7 +1359,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
         U_final = std::max(U_final, top.upper);
         if (!refined_at_final && witness.size()) {  // the supremum is near: make sure the witness gets there
           refined_at_final = true;
-          localAscent(p, k, witness, best);
+          localAscent(p, k, L, witness, best);
           RefineOptions ro;
           ro.time_limit = 0.5;
           refineWitness(p, k, witness, best, ro);
@@ -1383,6 +1394,31 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       apply(eb);
       cells += 2;
       cv.notify_all();
+      // now and then (at 2^k boxes) a local ascent from the box that holds U: the worst case may
+      // sit where no box centre falls in W (a corner of W), and a better witness prunes more
+      if (cells >= next_climb && !heap.empty()) {
+        next_climb *= 2;
+        const VecX<Interval> tb = heap.top().b;
+        ++busy;
+        lk.unlock();
+        std::mt19937 rng(static_cast<unsigned>(cells));
+        std::uniform_real_distribution<double> u01(0.0, 1.0);
+        Eigen::VectorXd z, t(tb.size());
+        double v = -kInf;
+        for (int j = 0; j < 64; ++j) {
+          for (int i = 0; i < tb.size(); ++i) t(i) = tb(i).lo() + (tb(i).hi() - tb(i).lo()) * u01(rng);
+          if (!inDomain(p, L, t)) continue;
+          const double tv = quantityAt(p, k, L, t);
+          if (std::isfinite(tv) && tv > v) {
+            v = tv;
+            z = t;
+          }
+        }
+        if (z.size()) localAscent(p, k, L, z, v);
+        lk.lock();
+        --busy;
+        if (z.size()) consider(z, v);
+      }
       if (opt.progress && since(t0) - last_progress > 1.0) {
         last_progress = since(t0);
         std::fprintf(stderr, "  %s: %ld boxes, bracket [%.9g, %.9g], %.1f s\n", res.key.c_str(), cells, best,
@@ -1404,7 +1440,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   if (witness.size() == 0)
     throw InputError("no configuration of the workspace was found for " + res.key + "; expected a reachable W");
   if (!unbounded) {
-    localAscent(p, k, witness, best);
+    localAscent(p, k, L, witness, best);
     RefineOptions ro;  // Ipopt from the final witness: a box centre may have beaten the global search's
     ro.time_limit = 0.5;
     refineWitness(p, k, witness, best, ro);
@@ -1455,9 +1491,9 @@ QuantityResult gridEstimate(const BoundsProblem& p, QuantityKind k, long N) {
       r /= N;
       z(i) = N == 1 ? D0(i).mid() : D0(i).lo() + (D0(i).hi() - D0(i).lo()) * static_cast<double>(j) / (N - 1);
     }
-    if (!inDomain(p, k, z)) continue;
+    if (!inDomain(p, L, z)) continue;
     ++res.cells;
-    const double v = quantityAt(p, k, z);
+    const double v = quantityAt(p, k, L, z);
     if (v > best) {
       best = v;
       bestz = z;

@@ -15,6 +15,7 @@
 #include "cstab/numeric/dual.hpp"
 #include "cstab/numeric/interval.hpp"
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,16 @@ inline Interval signOf(const Interval& x) {
   return Interval(-1.0, 1.0);  // both branches: the hull
 }
 template <class S> S signOf(const S& x) { return S(signOf(static_cast<double>(x.value()))); }
-// Interval duals: the hull of the sign with a zero derivative, valid where the sign is constant
-// over the box (the caller falls back to first order where theta_dot may change sign).
-inline IDual signOf(const IDual& x) { return IDual(signOf(x.value())); }
+// Interval duals: the sign with a zero derivative, which is the derivative only where the sign
+// is constant over the box. Elsewhere a mean-value form would be wrong, so this throws
+// std::domain_error (the enclosures then keep their first-order bound); the certifier takes
+// the branches of the law in turn instead (frictionTorque's `sign`).
+inline IDual signOf(const IDual& x) {
+  const Interval& v = x.value();
+  if (!(v.lo() > 0.0 || v.hi() < 0.0 || (v.lo() == 0.0 && v.hi() == 0.0)))
+    throw std::domain_error("sign(theta_dot) is not constant over the box");
+  return IDual(signOf(v));
+}
 }  // namespace detail
 
 class UncertainModel {
