@@ -500,7 +500,16 @@ TEST_CASE("theta_1 slices keep every configuration of W and an inside slice is i
       VecX<Interval> out = box;
       std::vector<Interval> slices;
       std::vector<double> theta1;
-      const BoxClass c = classifyOverFirst(s.bp, L, out, slices, theta1, jointsMovingTip(s.m));
+      BoxClass c = classifyOverFirst(s.bp, L, out, slices, theta1, jointsMovingTip(s.m));
+      if (t % 2 == 1 && c != BoxClass::Outside) {
+        // a half of that box (in theta_1, then in theta_2), starting from its slices, as the
+        // branch-and-bound hands them on
+        box = out;
+        box(0) = Interval(out(0).lo(), out(0).mid());
+        box(1) = Interval(out(1).mid(), out(1).hi());
+        out = box;
+        c = classifyOverFirst(s.bp, L, out, slices, theta1, jointsMovingTip(s.m));
+      }
       ++classes[static_cast<int>(c)];
       INFO(path << " box " << t << " class " << static_cast<int>(c) << ", " << slices.size() << " slices");
       for (const Interval& sl : slices) CHECK((sl.lo() >= out(0).lo() && sl.hi() <= out(0).hi()));

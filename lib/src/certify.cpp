@@ -638,6 +638,8 @@ bool contractSpeeds(const BoundsProblem& p, const VariableLayout& L, VecX<Interv
   return true;
 }
 
+// quantityAt and inDomain for a layout the caller computed once (the public ones, in namespace
+// cstab, compute it per call)
 double quantityAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z);
 bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z);
 
@@ -1110,7 +1112,10 @@ BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX
     }
     kept.push_back(s);
   }
-  if (kept.empty()) return BoxClass::Outside;
+  if (kept.empty()) {
+    slices.clear();
+    return BoxClass::Outside;
+  }
   std::sort(kept.begin(), kept.end(), [](const Interval& a, const Interval& b) { return a.lo() < b.lo(); });
   slices.clear();  // touching slices merged while there are too many
   for (const Interval& s : kept) {
@@ -1204,13 +1209,18 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       }
     }
     int split = -1;
-    const double u = upperOverBox(p, k, L, b, opt.second_order, &split, std::max(prune_below, e.vc));
+    // a box whose bound cannot beat a value attained in the domain is dropped: the witness, or
+    // the centre's value when the centre is in the domain (and only then: outside W x V x Pi it
+    // is no lower bound of the supremum)
+    const double attained =
+        std::isfinite(e.vc) && e.vc > prune_below && inDomain(p, L, e.c) ? e.vc : prune_below;
+    const double u = upperOverBox(p, k, L, b, opt.second_order, &split, attained);
     // self-check: an enclosure of the box must hold the value at its centre (in or out of W).
     // A sound enclosure never fails this; a broken one (a bug, or the test-only shrink) does.
     if (std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
       throw NumericalError("the enclosure of " + res.key + " over a box is below the value at its centre (" +
                            std::to_string(u) + " < " + std::to_string(e.vc) + "): the certificate would be wrong");
-    if (std::isfinite(u) && u <= std::max(prune_below, e.vc)) return e;  // cannot beat a witness
+    if (std::isfinite(u) && u <= attained) return e;  // cannot beat a witness
     double size = 0.0;
     for (int i = 0; i < b.size(); ++i) size += b(i).width() / std::max(D0(i).width(), 1e-300);
     // boxes on the boundary of W alternate: the smear's choice, then the widest angle (which
@@ -1269,13 +1279,16 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   double U_final = -kInf;
   bool refined_at_final = false;
   long next_climb = 1024;
+  // the stopping test: the bracket [best, U] meets rel_tol (or both ends are 0)
+  auto closed = [&](double U) {
+    return (best > 0.0 && std::isfinite(U) && (U - best) <= opt.rel_tol * U) || (best == 0.0 && U <= 0.0);
+  };
   auto worker = [&]() {
     std::unique_lock<std::mutex> lk(mu);
     while (!stop) {
       if (heap.empty()) {
         if (busy == 0) {  // nothing left to split: the witness is the supremum, or the boxes at resolution decide
-          if (!unsplittable.empty() && !(best > 0.0 && U_final - best <= opt.rel_tol * U_final))
-            res.status = "time_limit";
+          if (!unsplittable.empty() && !closed(U_final)) res.status = "time_limit";
           break;
         }
         cv.wait(lk);
@@ -1283,7 +1296,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       }
       double U = std::max(heap.top().upper, U_final);
       if (!inflight.empty()) U = std::max(U, *inflight.rbegin());
-      if ((best > 0.0 && std::isfinite(U) && (U - best) <= opt.rel_tol * U) || (best == 0.0 && U <= 0.0)) break;
+      if (closed(U)) break;
       if (since(t0) > opt.time_limit || cells >= opt.max_boxes) {
         res.status = "time_limit";
         break;
@@ -1336,17 +1349,19 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
           dim = i;
         }
       }
-      if (dim < 0) dim = 0;
       auto splittable = [&](int d) {
         const double m = top.b(d).mid();
         return m > top.b(d).lo() && m < top.b(d).hi();
       };
-      if (!splittable(dim)) {  // the choice is at the floating-point resolution: the widest side that is not
+      if (dim < 0 || !splittable(dim)) {  // none, or at the floating-point resolution: the widest side that is not
         double w_alt = -1.0;
         dim = -1;
         for (int i = 0; i < top.b.size(); ++i) {
-          // theta_1 too: the classification's slices may not have resolved W yet
-          if (!splittable(i) || (i >= L.n + L.nv && !relevant[i])) continue;
+          // a variable the quantity does not depend on only where it can resolve W (theta_1 on
+          // the boundary: the classification's slices may not have resolved it yet); splitting
+          // it elsewhere would only double boxes with the same enclosure
+          const bool decides_w = top.cls == BoxClass::Boundary && i < L.n && moves_tip[i];
+          if (!splittable(i) || (!relevant[i] && !decides_w)) continue;
           const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
           if (w > w_alt) {
             w_alt = w;
@@ -1399,24 +1414,34 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       if (cells >= next_climb && !heap.empty()) {
         next_climb *= 2;
         const VecX<Interval> tb = heap.top().b;
+        const unsigned seed = static_cast<unsigned>(cells);
         ++busy;
         lk.unlock();
-        std::mt19937 rng(static_cast<unsigned>(cells));
-        std::uniform_real_distribution<double> u01(0.0, 1.0);
-        Eigen::VectorXd z, t(tb.size());
+        Eigen::VectorXd z;
         double v = -kInf;
-        for (int j = 0; j < 64; ++j) {
-          for (int i = 0; i < tb.size(); ++i) t(i) = tb(i).lo() + (tb(i).hi() - tb(i).lo()) * u01(rng);
-          if (!inDomain(p, L, t)) continue;
-          const double tv = quantityAt(p, k, L, t);
-          if (std::isfinite(tv) && tv > v) {
-            v = tv;
-            z = t;
+        try {
+          std::mt19937 rng(seed);
+          std::uniform_real_distribution<double> u01(0.0, 1.0);
+          Eigen::VectorXd t(tb.size());
+          for (int j = 0; j < 64; ++j) {
+            for (int i = 0; i < tb.size(); ++i) t(i) = tb(i).lo() + (tb(i).hi() - tb(i).lo()) * u01(rng);
+            if (!inDomain(p, L, t)) continue;
+            const double tv = quantityAt(p, k, L, t);
+            if (std::isfinite(tv) && tv > v) {
+              v = tv;
+              z = t;
+            }
           }
+          if (z.size()) localAscent(p, k, L, z, v);
+        } catch (...) {
+          err = std::current_exception();
         }
-        if (z.size()) localAscent(p, k, L, z, v);
         lk.lock();
         --busy;
+        if (err) {
+          if (!failure) failure = err;
+          break;
+        }
         if (z.size()) consider(z, v);
       }
       if (opt.progress && since(t0) - last_progress > 1.0) {

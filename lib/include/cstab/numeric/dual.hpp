@@ -10,7 +10,8 @@
 //   f(x) in f(c) + sum_i d[i] (X_i - c_i),
 // which is the second-order enclosure that cstab's branch-and-bound uses (bounds/certify).
 // Only smooth operations are provided; a non-smooth step (Coulomb friction's sign) carries a
-// zero derivative and is valid only where the sign is constant, which the caller checks.
+// zero derivative and is valid only where the sign is constant, which signOf(IDual)
+// checks (model/uncertainty.hpp: it throws elsewhere).
 #pragma once
 
 #include "cstab/numeric/interval.hpp"
