@@ -179,6 +179,8 @@ bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, doub
           else if (r < 0.4) z(i) = b(i).hi();
           else if (r < 0.6 && b(i).contains(0.0)) z(i) = 0.0;
         }
+      const VariableLayout L = layoutOf(bp, k);  // the enclosure holds over the box intersected with V
+      if (L.nv && z.segment(L.n, L.nv).norm() > bp.workspace->maxJointSpeed()) continue;
       const double v = quantityAt(bp, k, z);
       if (std::isfinite(v) && v > up) return false;
     }
@@ -199,6 +201,54 @@ TEST_CASE("box enclosures hold random points of their boxes; a shrunk enclosure 
       CHECK_FALSE(enclosuresHold(s.bp, k, 12, -3.0, -7.0));
       testing::setEnclosureShrink(0.0);
     }
+  }
+}
+
+// alpha_dC resolves the speeds inside each box (a search over sub-boxes of the speed ball): the
+// worst case sits on the ball's surface, so boxes straddling it are checked with points on the
+// sphere, at the parameter box's corners and on both sides of theta_dot_j = 0 (the Coulomb law)
+TEST_CASE("alpha_dC's inner speed search holds points on the speed sphere", "[bounds][soundness]") {
+  for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml"}) {
+    const Setup s(path);
+    const QuantityKind k = QuantityKind::AlphaDC;
+    const VariableLayout L = layoutOf(s.bp, k);
+    const VecX<Interval> D = domainBox(s.bp, k);
+    const double R = s.bp.workspace->maxJointSpeed();
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    std::normal_distribution<double> g01(0.0, 1.0);
+    long checked = 0;
+    for (int t = 0; t < 40; ++t) {
+      const double w = std::pow(10.0, -3.0 * u01(rng));  // theta sides 1e-3 to 1 rad
+      VecX<Interval> b = D;
+      for (int i = 0; i < L.n; ++i) {
+        const double lo = D(i).lo() + (D(i).width() - std::min(w, D(i).width())) * u01(rng);
+        b(i) = Interval(lo, std::min(D(i).hi(), lo + w));
+      }
+      Eigen::VectorXd u(L.nv);
+      for (int i = 0; i < L.nv; ++i) u(i) = g01(rng);
+      u *= R / u.norm();
+      const double ws = R * std::pow(10.0, -2.0 * u01(rng));  // speed sides 0.01 R to R, around a point of the sphere
+      for (int i = 0; i < L.nv; ++i) b(L.n + i) = Interval(u(i) - 0.5 * ws, u(i) + 0.5 * ws);
+      const double up = upperOverBox(s.bp, k, b);
+      INFO(path << " box " << t << " upper " << up);
+      for (int j = 0; j < 200; ++j) {
+        Eigen::VectorXd z(L.size());
+        for (int i = 0; i < L.size(); ++i) z(i) = b(i).lo() + b(i).width() * u01(rng);
+        if (j % 2 == 0) {  // on the sphere, if that stays in the box
+          const Eigen::VectorXd v = z.segment(L.n, L.nv);
+          z.segment(L.n, L.nv) = v * (R * (1.0 - 1e-15) / v.norm());
+        }
+        for (int i = L.n + L.nv; i < L.size(); ++i)
+          if (u01(rng) < 0.7) z(i) = u01(rng) < 0.5 ? b(i).lo() : b(i).hi();
+        bool in_box = true;
+        for (int i = 0; i < L.size(); ++i) in_box = in_box && b(i).contains(z(i));
+        if (!in_box || z.segment(L.n, L.nv).norm() > R) continue;
+        ++checked;
+        CHECK(quantityAt(s.bp, k, z) <= up);
+      }
+    }
+    CHECK(checked > 1000);
   }
 }
 

@@ -366,6 +366,29 @@ template <class S> MatX<S> solvePreconditioned(const MatX<S>& A, const MatX<S>& 
   return solveSpd<S>(premul(A), premul(B));  // Y A is close to I: no pivoting needed
 }
 
+// Nominal minus actual body parameters: M and C are linear in them (for fixed theta and
+// theta_dot), so M-bar - M_pi and C-bar - C_pi are computed directly, without cancellation.
+template <class S> std::vector<BodyParams<S>> differenceBodies(const BoundsProblem& p, const VecX<S>& pi) {
+  const RobotModel& m = p.robot();
+  std::vector<BodyParams<S>> d = nominalBodies<S>(m);
+  const std::vector<BodyParams<S>> a = p.uncertain() ? p.uncertainty->bodies<S>(m, pi) : d;  // none: 0
+  for (size_t i = 0; i < d.size(); ++i) d[i] = {d[i].m - a[i].m, d[i].h - a[i].h, d[i].I_O - a[i].I_O};
+  return d;
+}
+
+// C-bar(theta, theta_dot) - C_pi(theta, theta_dot) without friction, with or without gravity's
+// part: Coriolis, centrifugal and gravity torques of the difference bodies (the positions taken
+// from the joint nearest the centres of mass: shiftToMassCentreJoint)
+template <class S>
+VecX<S> deltaBias(const BoundsProblem& p, const VariableLayout& L, VecX<S> q, const VecX<S>& qd, const VecX<S>& pi,
+                  bool with_gravity) {
+  const RobotModel& m = p.robot();
+  if (L.drop_first) q(0) = S(0.0);  // exact: see firstJointInvariant
+  ChainFrames<S> F = forwardKinematics<S>(m, q);
+  shiftToMassCentreJoint(m, F);  // exact in real arithmetic: C does not depend on the origin
+  return biasForces(m, F, qd, with_gravity ? m.gravity : Eigen::Vector3d(Eigen::Vector3d::Zero()), differenceBodies<S>(p, pi));
+}
+
 template <class S>
 MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z,
                 const Eigen::VectorXd* coulomb_sign = nullptr, bool as_vector = false);
@@ -389,21 +412,20 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
   VecX<S> q = z.head(L.n);
   if (L.drop_first) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
   if (L.drop_last) q(L.n - 1) = S(0.0);  // nor, here, on theta_n
+  if (k == QuantityKind::AlphaDC) {  // C-bar(theta, theta_dot) - C_pi(theta, theta_dot),  (9)
+    const VecX<S> qd = z.segment(L.n, L.nv);
+    const VecX<S> pi = z.tail(L.np);
+    VecX<S> d = deltaBias<S>(p, L, q, qd, pi, true);
+    if (L.np) d = d - p.uncertainty->frictionTorque(pi, qd, coulomb_sign);
+    const MatX<S> v = d;
+    return as_vector ? v : gram(v);
+  }
   const bool needs_frames = !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2);
   ChainFrames<S> F;
   if (needs_frames) F = forwardKinematics<S>(m, q);
-  if (k == QuantityKind::AlphaDC) shiftToMassCentreJoint(m, F);  // exact in real arithmetic: C does not depend on the origin
   auto actualBodies = [&]() {
     if (L.np == 0) return nominalBodies<S>(m);
     return p.uncertainty->bodies<S>(m, VecX<S>(z.tail(L.np)));
-  };
-  // nominal minus actual body parameters: M and C are linear in them (for fixed theta and
-  // theta_dot), so M-bar - M_pi and C-bar - C_pi are computed directly, without cancellation
-  auto differenceBodies = [&]() {
-    std::vector<BodyParams<S>> d = nominalBodies<S>(m);
-    const std::vector<BodyParams<S>> a = actualBodies();
-    for (size_t i = 0; i < d.size(); ++i) d[i] = {d[i].m - a[i].m, d[i].h - a[i].h, d[i].I_O - a[i].I_O};
-    return d;
   };
   switch (k) {
     case QuantityKind::AlphaM: return massMatrixLocal(m, q, nominalBodies<S>(m));
@@ -418,16 +440,10 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     }
     case QuantityKind::AlphaM1: {  // X = M_pi^-1 M-bar - I,  (8)
       // M_pi^-1 M-bar - I = M_pi^-1 (M-bar - M_pi)
-      return gram(solvePreconditioned<S>(massMatrixLocal(m, q, actualBodies()), massMatrixLocal(m, q, differenceBodies())));
+      return gram(solvePreconditioned<S>(massMatrixLocal(m, q, actualBodies()),
+                                         massMatrixLocal(m, q, differenceBodies<S>(p, VecX<S>(z.tail(L.np))))));
     }
-    case QuantityKind::AlphaDC: {  // C-bar(theta, theta_dot) - C_pi(theta, theta_dot),  (9)
-      const VecX<S> qd = z.segment(L.n, L.nv);
-      const VecX<S> pi = z.tail(L.np);
-      VecX<S> d = biasForces(m, F, qd, m.gravity, differenceBodies());
-      if (L.np) d = d - p.uncertainty->frictionTorque(pi, qd, coulomb_sign);
-      const MatX<S> v = d;
-      return as_vector ? v : gram(v);
-    }
+    case QuantityKind::AlphaDC: break;  // above
   }
   throw std::logic_error("gMatrix: unknown quantity");
 }
@@ -602,7 +618,7 @@ Eigen::VectorXd taskX(const RobotModel& m, const Eigen::VectorXd& q) {
 // Proven classification of a z box against W x V x Pi (Pi is the box itself).
 // The class against W x V of a z box whose theta part has class c against W.
 BoxClass withSpeeds(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, BoxClass c) {
-  if (c == BoxClass::Outside || L.nv == 0) return c;
+  if (c == BoxClass::Outside || L.nv == 0 || L.inner_speeds) return c;  // inner: the enclosure meets V
   Interval lo2(0.0), hi2(0.0);
   for (int i = 0; i < L.nv; ++i) {
     lo2 += sqr(Interval(box(L.n + i).mig()));
@@ -620,21 +636,27 @@ BoxClass classifyZ(const BoundsProblem& p, const VariableLayout& L, const VecX<I
 // Shrinks the speeds of a box to the speed ball's bounding box given the others:
 // theta_dot_i^2 <= s^2 - sum_{j != i} mig(theta_dot_j)^2 (outward rounded). Only points outside V
 // are removed, so a set of boxes that covered W x V x Pi still does. False when the box misses V.
-bool contractSpeeds(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box) {
-  if (L.nv == 0) return true;
-  const Interval s2 = sqr(Interval(p.workspace->maxJointSpeed()));
-  for (int i = 0; i < L.nv; ++i) {
+bool contractToBall(double max_speed, VecX<Interval>& qd) {
+  const Interval s2 = sqr(Interval(max_speed));
+  for (Eigen::Index i = 0; i < qd.size(); ++i) {
     Interval others(0.0);
-    for (int j = 0; j < L.nv; ++j)
-      if (j != i) others += sqr(Interval(box(L.n + j).mig()));
+    for (Eigen::Index j = 0; j < qd.size(); ++j)
+      if (j != i) others += sqr(Interval(qd(j).mig()));
     const double r2 = (s2 - others).hi();
     if (r2 < 0.0) return false;
     const double r = sqrt_nonneg(Interval(r2)).hi();
-    Interval& x = box(L.n + i);
+    Interval& x = qd(i);
     const double lo = std::max(x.lo(), -r), hi = std::min(x.hi(), r);
     if (lo > hi) return false;
     x = Interval(lo, hi);
   }
+  return true;
+}
+bool contractSpeeds(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box) {
+  if (L.nv == 0) return true;
+  VecX<Interval> qd = box.segment(L.n, L.nv);
+  if (!contractToBall(p.workspace->maxJointSpeed(), qd)) return false;
+  box.segment(L.n, L.nv) = qd;
   return true;
 }
 
@@ -702,6 +724,7 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   const bool uses_pi = k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC;
   if (uses_pi && p.uncertain()) L.np = p.uncertainty->dim();
   if (k == QuantityKind::AlphaDC) L.nv = L.n;
+  L.inner_speeds = k == QuantityKind::AlphaDC && L.nv > 0;
   L.drop_first = firstJointInvariant(p.robot(), k);
   L.drop_last = lastJointInvariant(p.robot(), k);
   return L;
@@ -793,12 +816,16 @@ constexpr int kSplitWidestAll = -2;  // split suggestion: the widest side, param
 std::vector<int> vertexDims(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box) {
   std::vector<int> out;
   if (L.np == 0 || !(k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC)) return out;
-  if (!p.uncertainty->affineOver(VecX<Interval>(box.tail(L.np)))) return out;
-  // friction enters C-bar - C_pi once per joint and linearly: interval evaluation over its range
-  // is nearly exact already, and measured on elbow3 its vertices cost more than they save, so
-  // only the body parameters go vertex by vertex (bench/README.md)
+  auto varies = [&](int i) { return box(i).lo() != box(i).hi(); };
+  auto friction = [&](int i) { return p.uncertainty->isFriction(i - L.n - L.nv); };
+  // friction enters C-bar - C_pi affinely whatever the body parameters do (for fixed theta and
+  // theta_dot): with the speeds resolved inside the enclosure (upperDcInner) its vertices are
+  // cheap. Without, interval evaluation over its range is nearly exact already, and measured on
+  // elbow3 its vertices cost more than they save.
+  const bool friction_vertices = k == QuantityKind::AlphaDC && L.inner_speeds;
+  const bool bodies_affine = p.uncertainty->affineOver(VecX<Interval>(box.tail(L.np)));
   for (int i = L.n + L.nv; i < L.size(); ++i)
-    if (box(i).lo() != box(i).hi() && !p.uncertainty->isFriction(i - L.n - L.nv)) out.push_back(i);
+    if (varies(i) && (friction(i) ? friction_vertices : bodies_affine)) out.push_back(i);
   if (static_cast<int>(out.size()) > kMaxVertexDims) out.clear();
   return out;
 }
@@ -824,12 +851,12 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
 // function affine in that value, so its supremum over [-1, 1] is at -1 or +1; the branches of
 // a box are the signs its theta_dot_j can take (0 included, the value the point evaluation uses
 // at rest), and on each the function is smooth: the second-order form applies.
-std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<Interval>& qd) {
   std::vector<Eigen::VectorXd> out;
-  if (L.nv == 0 || L.np == 0) return out;
-  out.push_back(Eigen::VectorXd::Zero(L.n));
+  if (qd.size() == 0 || !p.uncertain()) return out;
+  out.push_back(Eigen::VectorXd::Zero(qd.size()));
   for (int j : p.uncertainty->frictionJoints()) {
-    const Interval v = box(L.n + j);
+    const Interval v = qd(j);
     std::vector<double> signs;
     if (v.hi() > 0.0) signs.push_back(1.0);
     if (v.lo() < 0.0) signs.push_back(-1.0);
@@ -846,13 +873,293 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const Varia
   return out;
 }
 
+// alpha_dC with the speeds resolved inside the enclosure (VariableLayout::inner_speeds).
+// Without friction, C-bar - C_pi is a quadratic form in theta_dot plus gravity's part,
+//   v(theta, theta_dot) = sum_{a <= b} theta_dot_a theta_dot_b c_ab(theta) + g(theta),
+// so each box computes, once per vertex of its body parameters, c_ab and g at the centre
+// theta_c and their derivatives over the box's theta (interval duals; c_aa and c_ab + c_aa + c_bb
+// are the bias forces at theta_dot = e_a and e_a + e_b, without gravity). For theta_dot in a
+// sub-box S of the speed ball and t = theta - theta_c in T, by the mean-value theorem
+//   dv/dt_s           in sum_{a <= b} S_a S_b dc_ab/dtheta_s(box) + dg/dtheta_s(box),
+//   dv/dtheta_dot_a   in sum_b (1 + [a = b]) S_b c_ab(box) - d friction / dtheta_dot_a,
+//   v                 in sum S_a S_b c_ab(box) + g(box) - friction(S),
+// and ||v||^2 <= ||v(theta_c, s_c)||^2 + sum over all variables of (offset) 2 sum_j v_j dv_j
+// (normSquaredSecondOrder's form), on each branch of the Coulomb law and at each vertex of the
+// friction parameters (the norm of a function affine in them is convex). One sub-box costs a
+// few hundred interval operations instead of a bias-force evaluation, so a small best-first
+// search over sub-boxes of the ball runs inside each box: until its bound is at most `enough`,
+// or theta's offsets smear the top sub-box more than its speeds do (the box must be split in
+// theta: `split_dim`), or 2048 sub-boxes. The result, the largest bound left, is an upper bound
+// of ||v|| over the box intersected with V. `hint` receives the sub-box centre of largest value
+// (theta_dot and parameters; theta is the box centre's) as a witness candidate.
+struct DcExpansion {
+  std::vector<IVector> c, cbox;          // c_ab at theta_c; over the box
+  std::vector<std::vector<IVector>> dc;  // [pair][slot]: dc_ab/dtheta over the box
+  IVector g, gbox;
+  std::vector<IVector> dg;  // [slot]
+};
+
+double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, double enough,
+                    int* split_dim, Eigen::VectorXd* hint) {
+  if (split_dim) *split_dim = -1;
+  if (!p.uncertain()) return 0.0;  // the actual robot is the nominal one
+  const int n = L.n;
+  const double R = p.workspace->maxJointSpeed();
+  VecX<Interval> S0 = box.segment(L.n, L.nv);
+  if (!contractToBall(R, S0)) return 0.0;  // no speed of the box is in V: nothing to bound
+  std::vector<int> th;  // dual slot -> theta index: the angles that vary and that the quantity depends on
+  for (int i = 0; i < n; ++i)
+    if (box(i).lo() != box(i).hi() && !(L.drop_first && i == 0)) th.push_back(i);
+  const int ns = static_cast<int>(th.size());
+  if (n + ns > kMaxDual) return kInf;  // more variables than the duals carry: no bound from this box
+  const Centred ct = centredOffsets(box);
+  // parameter vertices: body parameters (where the model is affine in them) and friction
+  std::vector<int> bodyV, fricV;
+  for (int i : vertexDims(p, QuantityKind::AlphaDC, L, box))
+    (p.uncertainty->isFriction(i - L.n - L.nv) ? fricV : bodyV).push_back(i);
+  std::vector<std::pair<int, int>> pairs;
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) pairs.emplace_back(a, b);
+  const int np = static_cast<int>(pairs.size());
+  auto unitI = [&](int a, int b) {
+    VecX<Interval> e = VecX<Interval>::Constant(n, Interval(0.0));
+    if (a >= 0) e(a) = Interval(1.0);
+    if (b >= 0) e(b) = Interval(1.0);
+    return e;
+  };
+  // expansions, one per vertex of the body parameters
+  std::vector<DcExpansion> X;
+  std::vector<VecX<Interval>> bodyPi;
+  for (unsigned bm = 0; bm < (1u << bodyV.size()); ++bm) {
+    const VecX<Interval> pib = VecX<Interval>(vertexOf(box, bodyV, bm).tail(L.np));
+    bodyPi.push_back(pib);
+    DcExpansion E;
+    const VecX<Interval> qc = ct.C.head(n);
+    VecX<IDual> qb(n), pid(L.np);
+    for (int i = 0; i < n; ++i) qb(i) = IDual(box(i));
+    for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
+    for (int i = 0; i < L.np; ++i) pid(i) = IDual(pib(i));
+    auto unitD = [&](int a, int b) {
+      VecX<IDual> e(n);
+      for (int i = 0; i < n; ++i) e(i) = IDual(0.0);
+      if (a >= 0) e(a) = IDual(1.0);
+      if (b >= 0) e(b) = IDual(1.0);
+      return e;
+    };
+    // an IVector's value and slot derivatives from duals; the value over the box intersected
+    // with the mean-value form from the centre
+    auto fill = [&](const VecX<Interval>& at_c, const VecX<IDual>& over, IVector& cc, IVector& cb, std::vector<IVector>& d) {
+      cc = at_c;
+      d.assign(ns, IVector(n));
+      cb = IVector(n);
+      for (int j = 0; j < n; ++j) {
+        Interval mv = at_c(j);
+        for (int s = 0; s < ns; ++s) {
+          d[s](j) = over(j).deriv(s);
+          mv += d[s](j) * ct.T(th[s]);
+        }
+        const Interval& nat = over(j).v;
+        const double lo = std::max(mv.lo(), nat.lo()), hi = std::min(mv.hi(), nat.hi());
+        cb(j) = lo <= hi ? Interval(lo, hi) : mv;
+      }
+    };
+    const VecX<Interval> zeroI = unitI(-1, -1);
+    fill(deltaBias<Interval>(p, L, qc, zeroI, pib, true), deltaBias<IDual>(p, L, qb, unitD(-1, -1), pid, true), E.g,
+         E.gbox, E.dg);
+    E.c.resize(np);
+    E.cbox.resize(np);
+    E.dc.resize(np);
+    std::vector<VecX<Interval>> diagC(n);
+    std::vector<VecX<IDual>> diagD(n);
+    for (int a = 0; a < n; ++a) {
+      diagC[a] = deltaBias<Interval>(p, L, qc, unitI(a, -1), pib, false);
+      diagD[a] = deltaBias<IDual>(p, L, qb, unitD(a, -1), pid, false);
+    }
+    for (int k = 0; k < np; ++k) {
+      const int a = pairs[k].first, b = pairs[k].second;
+      if (a == b) {
+        fill(diagC[a], diagD[a], E.c[k], E.cbox[k], E.dc[k]);
+      } else {
+        const VecX<Interval> cc = deltaBias<Interval>(p, L, qc, unitI(a, b), pib, false) - diagC[a] - diagC[b];
+        const VecX<IDual> cd = deltaBias<IDual>(p, L, qb, unitD(a, b), pid, false) - diagD[a] - diagD[b];
+        fill(cc, cd, E.c[k], E.cbox[k], E.dc[k]);
+      }
+    }
+    X.push_back(std::move(E));
+  }
+  // friction parameter vertices (at most 2^6; beyond, their ranges as intervals)
+  if (fricV.size() > 6) fricV.clear();
+  const int cnt = n + ns;  // dual slots of a sub-box: speeds, then theta offsets
+  struct Sub {
+    VecX<Interval> S;
+    int bv = 0;
+    unsigned fv = 0;
+    double upper = kInf, smear_theta = 0.0, smear_speed = 0.0, point = -kInf;
+    int split_speed = -1, split_theta = -1;
+    Eigen::VectorXd sp;  // the point evaluated (in V and in S), or empty
+    bool operator<(const Sub& o) const { return upper < o.upper; }
+  };
+  std::vector<int> fricRel;  // friction vertex dims within pi
+  for (int i : fricV) fricRel.push_back(i - L.n - L.nv);
+  auto piOf = [&](int bv, unsigned fv) { return vertexOf(bodyPi[bv], fricRel, fv); };
+  auto evalSub = [&](Sub& e) {
+    const DcExpansion& E = X[e.bv];
+    const VecX<Interval> pif = piOf(e.bv, e.fv);
+    VecX<IDual> pid(L.np);
+    for (int i = 0; i < L.np; ++i) pid(i) = IDual(pif(i));
+    VecX<IDual> qd(n);
+    for (int a = 0; a < n; ++a) qd(a) = IDual::variable(e.S(a), a, cnt);
+    const Eigen::VectorXd sc = centre(e.S);
+    VecX<Interval> sci(n);
+    for (int a = 0; a < n; ++a) sci(a) = Interval(sc(a));
+    // the smooth part (no friction) over the sub-box, as duals, and at its centre
+    VecX<IDual> v0(n);
+    VecX<Interval> vc0(n);
+    for (int j = 0; j < n; ++j) {
+      IDual gj(E.gbox(j));
+      gj.n = cnt;
+      for (int k = 0; k < cnt; ++k) gj.d[k] = Interval(0.0);
+      for (int s = 0; s < ns; ++s) gj.d[n + s] = E.dg[s](j);
+      v0(j) = gj;
+      vc0(j) = E.g(j);
+    }
+    for (int k = 0; k < np; ++k) {
+      const int a = pairs[k].first, b = pairs[k].second;
+      const IDual qq = qd(a) * qd(b);
+      const Interval qqc = sci(a) * sci(b);
+      for (int j = 0; j < n; ++j) {
+        IDual cj(E.cbox[k](j));
+        cj.n = cnt;
+        for (int q = 0; q < cnt; ++q) cj.d[q] = Interval(0.0);
+        for (int s = 0; s < ns; ++s) cj.d[n + s] = E.dc[k][s](j);
+        v0(j) += qq * cj;
+        vc0(j) += qqc * E.c[k](j);
+      }
+    }
+    double best = -kInf;
+    for (const Eigen::VectorXd& sigma : coulombBranches(p, e.S)) {
+      const VecX<IDual> vd = v0 - p.uncertainty->frictionTorque<IDual>(pid, qd, &sigma);
+      const VecX<Interval> vc = vc0 - p.uncertainty->frictionTorque<Interval>(pif, sci, &sigma);
+      Interval first(0.0), g2(0.0);
+      VecX<Interval> v(n);
+      for (int j = 0; j < n; ++j) {
+        Interval mv = vc(j);
+        for (int a = 0; a < n; ++a) mv += vd(j).deriv(a) * (e.S(a) - sci(a));
+        for (int s = 0; s < ns; ++s) mv += vd(j).deriv(n + s) * ct.T(th[s]);
+        const Interval& nat = vd(j).v;
+        const double lo = std::max(mv.lo(), nat.lo()), hi = std::min(mv.hi(), nat.hi());
+        v(j) = lo <= hi ? Interval(lo, hi) : mv;
+        first += sqr(Interval(v(j).mag()));
+        g2 += sqr(vc(j));
+      }
+      double sm_speed = 0.0, sm_theta = 0.0, max_speed = -1.0, max_theta = -1.0;
+      int sp_speed = -1, sp_theta = -1;
+      for (int q = 0; q < cnt; ++q) {
+        const Interval off = q < n ? e.S(q) - sci(q) : ct.T(th[q - n]);
+        if (isZero(off)) continue;
+        Interval dg(0.0);
+        for (int j = 0; j < n; ++j) dg += Interval(2.0) * v(j) * vd(j).deriv(q);
+        g2 += dg * off;
+        const double sm = dg.mag() * off.mag();
+        if (q < n) {
+          sm_speed += sm;
+          if (sm > max_speed) max_speed = sm, sp_speed = q;
+        } else {
+          sm_theta += sm;
+          if (sm > max_theta) max_theta = sm, sp_theta = th[q - n];
+        }
+      }
+      const double u = std::min(first.hi(), g2.hi());
+      if (!(u <= best)) {
+        best = u;
+        e.smear_speed = sm_speed;
+        e.smear_theta = sm_theta;
+        e.split_speed = sp_speed;
+        e.split_theta = sp_theta;
+      }
+    }
+    e.upper = phiUpper(Phi::Sqrt, std::isnan(best) ? kInf : best);
+    // a point of S in V (the centre, or the centre pulled onto the sphere if that stays in S):
+    // its value at theta_c, for the search's stopping test and as witness candidate
+    Eigen::VectorXd pt = sc;
+    const double nrm = pt.norm();
+    if (nrm > R) pt *= std::nextafter(R / nrm, 0.0);
+    bool ok = pt.norm() <= R;
+    for (int a = 0; a < n && ok; ++a) ok = e.S(a).contains(pt(a));
+    e.sp.resize(0);
+    if (ok) {
+      VecX<Interval> pti(n);
+      for (int a = 0; a < n; ++a) pti(a) = Interval(pt(a));
+      Eigen::VectorXd sg(n);
+      for (int a = 0; a < n; ++a) sg(a) = pt(a) > 0.0 ? 1.0 : pt(a) < 0.0 ? -1.0 : 0.0;
+      VecX<Interval> vp = VecX<Interval>(E.g);
+      for (int k = 0; k < np; ++k)
+        for (int j = 0; j < n; ++j) vp(j) += pti(pairs[k].first) * pti(pairs[k].second) * E.c[k](j);
+      vp = vp - p.uncertainty->frictionTorque<Interval>(pif, pti, &sg);
+      double s2 = 0.0;
+      for (int j = 0; j < n; ++j) s2 += square(vp(j).mid());
+      e.point = std::sqrt(s2);
+      e.sp = pt;
+    }
+  };
+  std::priority_queue<Sub> heap;
+  double lower = -kInf;
+  const Sub* best_sub = nullptr;
+  Sub best_point;
+  auto add = [&](Sub&& e) {
+    evalSub(e);
+    if (e.sp.size() && e.point > lower) {
+      lower = e.point;
+      best_point = e;
+      best_sub = &best_point;
+    }
+    heap.push(std::move(e));
+  };
+  for (int bv = 0; bv < static_cast<int>(X.size()); ++bv)
+    for (unsigned fv = 0; fv < (1u << fricV.size()); ++fv) {
+      Sub e;
+      e.S = S0;
+      e.bv = bv;
+      e.fv = fv;
+      add(std::move(e));
+    }
+  for (int count = 0; count < 2048; count += 2) {
+    const Sub& top = heap.top();
+    if (!(top.upper > enough)) break;                    // the box is settled
+    if (top.upper - lower <= 1e-9 * top.upper) break;    // resolved to rounding
+    if (top.smear_theta >= top.smear_speed) break;       // theta must be split
+    const int d = top.split_speed;
+    if (d < 0) break;
+    const double mid = top.S(d).mid();
+    if (!(mid > top.S(d).lo() && mid < top.S(d).hi())) break;
+    Sub t = top;
+    heap.pop();
+    for (int h = 0; h < 2; ++h) {
+      Sub c = t;
+      c.S(d) = h == 0 ? Interval(t.S(d).lo(), mid) : Interval(mid, t.S(d).hi());
+      if (contractToBall(R, c.S)) add(std::move(c));
+    }
+    if (heap.empty()) return 0.0;  // unreachable: the halves cover the part of S in V
+  }
+  const Sub& top = heap.top();
+  if (split_dim) *split_dim = top.split_theta;
+  if (hint && best_sub) {
+    *hint = centre(box);
+    hint->segment(L.n, L.nv) = best_sub->sp;
+    const VecX<Interval> pif = piOf(best_sub->bv, best_sub->fv);
+    for (int i = 0; i < L.np; ++i) (*hint)(L.n + L.nv + i) = pif(i).mid();
+  }
+  return top.upper;
+}
+
 // sup over the box of the quantity, vertex by vertex of the parameter box where vertexDims
 // allows it (exact: the supremum over those parameters is at a vertex), without the test-only
 // shrink
 double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                     bool second_order, int* split_dim, double enough = -kInf) {
+                     bool second_order, int* split_dim, double enough = -kInf, Eigen::VectorXd* hint = nullptr) {
+  if (k == QuantityKind::AlphaDC && L.inner_speeds) return upperDcInner(p, L, box, enough, split_dim, hint);
   const std::vector<int> V = vertexDims(p, k, L, box);
-  const std::vector<Eigen::VectorXd> branches = k == QuantityKind::AlphaDC ? coulombBranches(p, L, box)
+  const std::vector<Eigen::VectorXd> branches = k == QuantityKind::AlphaDC ? coulombBranches(p, VecX<Interval>(box.segment(L.n, L.nv)))
                                                                            : std::vector<Eigen::VectorXd>{};
   if (V.empty() && branches.empty()) return upperCore(p, k, L, box, second_order, split_dim, nullptr, enough);
   double u = -kInf;
@@ -927,9 +1234,9 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
 
 namespace {
 double upperOverBox(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                    bool second_order, int* split_dim, double enough) {
+                    bool second_order, int* split_dim, double enough, Eigen::VectorXd* hint = nullptr) {
   if (split_dim) *split_dim = -1;
-  const double u = upperUnshrunk(p, k, L, box, second_order, split_dim, enough);
+  const double u = upperUnshrunk(p, k, L, box, second_order, split_dim, enough, hint);
   const double shrink = g_enclosure_shrink.load(std::memory_order_relaxed);
   return (shrink != 0.0 && std::isfinite(u)) ? u * (1.0 - shrink) : u;  // test-only breakage
 }
@@ -1164,6 +1471,11 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   if (L.drop_last) relevant[L.n - 1] = false;
   const std::vector<int> vdims = vertexDims(p, k, L, D0);  // enclosed vertex by vertex: never split
   for (int i : vdims) relevant[i] = false;
+  if (L.inner_speeds) {  // resolved inside the enclosure: never split
+    for (int i = L.n; i < L.n + L.nv; ++i) relevant[i] = false;
+    for (int i = 0; i < L.np; ++i)
+      if (p.uncertainty->isFriction(i)) relevant[L.n + L.nv + i] = false;
+  }
   const std::vector<bool> moves_tip = jointsMovingTip(p.robot());  // the angles that decide W
   // theta_1 matters only for W: resolved inside each box's classification, never split in the heap
   const bool project_first = L.drop_first && moves_tip[0];
@@ -1214,7 +1526,19 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     // is no lower bound of the supremum)
     const double attained =
         std::isfinite(e.vc) && e.vc > prune_below && inDomain(p, L, e.c) ? e.vc : prune_below;
-    const double u = upperOverBox(p, k, L, b, opt.second_order, &split, attained);
+    Eigen::VectorXd hint;  // alpha_dC: the enclosure's best speeds and parameters, a witness candidate
+    const double u = upperOverBox(p, k, L, b, opt.second_order, &split, attained, &hint);
+    if (hint.size()) {
+      Eigen::VectorXd t = e.c;
+      t.tail(L.nv + L.np) = hint.tail(L.nv + L.np);
+      if (inDomain(p, L, t)) {
+        const double v = quantityAt(p, k, L, t);
+        if (v > e.vc) {
+          e.vc = v;
+          e.c = t;
+        }
+      }
+    }
     // self-check: an enclosure of the box must hold the value at its centre (in or out of W).
     // A sound enclosure never fails this; a broken one (a bug, or the test-only shrink) does.
     if (std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
@@ -1343,6 +1667,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
         if (top.cls == BoxClass::Boundary && i < L.n && !moves_tip[i] && top.split != kSplitWidestAll &&
             top.depth % 2 != 0) continue;
         if (i >= L.n + L.nv && !relevant[i]) continue;  // parameters enclosed vertex by vertex
+        if (i >= L.n && !relevant[i] && L.inner_speeds) continue;  // speeds and friction: inside the enclosure
         const double w = top.b(i).width() / std::max(D0(i).width(), 1e-300);
         if (w > wmax) {
           wmax = w;

@@ -65,6 +65,10 @@ struct VariableLayout {
   // The quantity does not depend on theta_1 (theta_n): it is held at 0 in the enclosures and
   // split only to resolve W (checked exactly on the URDF's axes, see docs/bounds.md).
   bool drop_first = false, drop_last = false;
+  // alpha_dC: the speeds are resolved inside each box's enclosure (a search over sub-boxes of
+  // the speed ball, see docs/bounds.md), never split by the branch-and-bound, and do not enter
+  // a box's class against W x V.
+  bool inner_speeds = false;
   int size() const { return n + nv + np; }
 };
 VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k);
@@ -88,7 +92,8 @@ double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd&
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 // The initial box of z: joint limits, [-s, s]^n for the speeds, the uncertainty box.
 VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k);
-// Rigorous upper bound of the quantity over a box of z (ignoring W: valid on the whole box).
+// Rigorous upper bound of the quantity over a box of z intersected with V (ignoring W: valid on
+// every point of the box whose speeds lie in the ball; alpha_dC resolves them inside).
 // With split_dim, also suggests the variable to bisect (largest width x |dG/dz_i|; -1 if none,
 // -2 for the widest side with the parameters included). A caller that will drop the box when the
 // bound is at most `enough` lets the enclosure stop at the first of its bounds that is.
