@@ -153,15 +153,20 @@ TEST_CASE("the planar problems close every bracket to 1e-6", "[bounds][tightness
 // test-only shrink the same check must fail. `enough` is passed on: +inf lets every enclosure
 // stop at its first bound, which must hold as well.
 bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, double max_exp = 0.0, double min_exp = -4.0,
-                    double enough = -std::numeric_limits<double>::infinity()) {
+                    double enough = -std::numeric_limits<double>::infinity(), long* checked = nullptr) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const VecX<Interval> D = domainBox(bp, k);
+  const VariableLayout L = layoutOf(bp, k);
+  const std::vector<Eigen::VectorXd> inW = sampleW(*bp.workspace, 30, seed);  // every other box is around one
+  if (checked) *checked = 0;
   for (int t = 0; t < 60; ++t) {
     const double scale = std::pow(10.0, max_exp + (min_exp - max_exp) * u01(rng));
     VecX<Interval> b(D.size());
     for (int i = 0; i < D.size(); ++i) {
-      const double side = D(i).hi() - D(i).lo(), w = side * scale, lo = D(i).lo() + (side - w) * u01(rng);
+      const double side = D(i).hi() - D(i).lo(), w = side * scale;
+      double lo = D(i).lo() + (side - w) * u01(rng);
+      if (t % 2 == 1 && i < L.n && !inW.empty()) lo = std::max(D(i).lo(), inW[t / 2 % inW.size()](i) - w * u01(rng));
       b(i) = Interval(lo, std::max(lo, std::min(D(i).hi(), lo + w)));
     }
     const double up = upperOverBox(bp, k, b, true, nullptr, enough);
@@ -179,8 +184,10 @@ bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, doub
           else if (r < 0.4) z(i) = b(i).hi();
           else if (r < 0.6 && b(i).contains(0.0)) z(i) = 0.0;
         }
-      const VariableLayout L = layoutOf(bp, k);  // the enclosure holds over the box intersected with V
-      if (L.nv && z.segment(L.n, L.nv).norm() > bp.workspace->maxJointSpeed()) continue;
+      // alpha_dC's enclosure holds over the box's part in W x V x Pi, the others' over the box
+      const bool in = inDomain(bp, k, z);
+      if (!in && L.inner_speeds) continue;
+      if (checked && in) ++*checked;
       const double v = quantityAt(bp, k, z);
       if (std::isfinite(v) && v > up) return false;
     }
@@ -194,7 +201,9 @@ TEST_CASE("box enclosures hold random points of their boxes; a shrunk enclosure 
     for (QuantityKind k : kAll) {
       if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !s.bp.uncertain()) continue;
       INFO(path << " " << quantityKey(k));
-      CHECK(enclosuresHold(s.bp, k, 11));
+      long checked = 0;
+      CHECK(enclosuresHold(s.bp, k, 11, 0.0, -4.0, -std::numeric_limits<double>::infinity(), &checked));
+      CHECK(checked >= 40);  // points of the domain (few of the 6-joint arms' speed boxes lie in the ball)
       CHECK(enclosuresHold(s.bp, k, 12, -3.0, -7.0));
       CHECK(enclosuresHold(s.bp, k, 13, 0.0, -4.0, std::numeric_limits<double>::infinity()));  // first bounds only
       testing::setEnclosureShrink(0.01);  // 1 % too small: some (small, tight) box must show it
@@ -218,11 +227,12 @@ TEST_CASE("alpha_dC's inner speed search holds points on the speed sphere", "[bo
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     std::normal_distribution<double> g01(0.0, 1.0);
     long checked = 0;
+    const std::vector<Eigen::VectorXd> inW = sampleW(s.w, 40, 21);
     for (int t = 0; t < 40; ++t) {
-      const double w = std::pow(10.0, -3.0 * u01(rng));  // theta sides 1e-3 to 1 rad
+      const double w = std::pow(10.0, -3.0 * u01(rng));  // theta sides 1e-3 to 1 rad, around a point of W
       VecX<Interval> b = D;
       for (int i = 0; i < L.n; ++i) {
-        const double lo = D(i).lo() + (D(i).width() - std::min(w, D(i).width())) * u01(rng);
+        const double lo = std::max(D(i).lo(), inW[t](i) - w * u01(rng));
         b(i) = Interval(lo, std::min(D(i).hi(), lo + w));
       }
       Eigen::VectorXd u(L.nv);
@@ -243,13 +253,88 @@ TEST_CASE("alpha_dC's inner speed search holds points on the speed sphere", "[bo
           if (u01(rng) < 0.7) z(i) = u01(rng) < 0.5 ? b(i).lo() : b(i).hi();
         bool in_box = true;
         for (int i = 0; i < L.size(); ++i) in_box = in_box && b(i).contains(z(i));
-        if (!in_box || z.segment(L.n, L.nv).norm() > R) continue;
+        if (!in_box || !inDomain(s.bp, k, z)) continue;
         ++checked;
         CHECK(quantityAt(s.bp, k, z) <= up);
       }
     }
     CHECK(checked > 1000);
   }
+}
+
+// W's theta_1-invariant constraints (alpha_dC's enclosures subtract multiples of them): every
+// point of W satisfies them, and their constants agree with an independent computation in long
+// double (farthest polygon vertex; nearest point of the edges by dense sampling)
+TEST_CASE("W's theta_1-invariant constraints hold on W and match the polygon", "[bounds][domain]") {
+  for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    const InvariantConstraints c = invariantConstraints(s.bp, layoutOf(s.bp, QuantityKind::AlphaDC));
+    INFO(path);
+    if (std::string(path).find("panda") != std::string::npos) {  // its chain starts at joint 2, a horizontal axis
+      CHECK_FALSE(c.radial);
+      CHECK_FALSE(c.height);
+      continue;
+    }
+    REQUIRE(c.radial);  // the first joint turns about the vertical through the origin
+    const std::vector<Eigen::Vector2d>& P = s.w.polygon();
+    long double far = 0.0L, near = 1e300L;
+    for (size_t i = 0; i < P.size(); ++i) {
+      const Eigen::Vector2d& a = P[i];
+      const Eigen::Vector2d& b = P[(i + 1) % P.size()];
+      far = std::max(far, (long double)a(0) * a(0) + (long double)a(1) * a(1));
+      for (int k = 0; k <= 10000; ++k) {
+        const long double t = k / 10000.0L, x = a(0) + t * (b(0) - a(0)), y = a(1) + t * (b(1) - a(1));
+        near = std::min(near, x * x + y * y);
+      }
+    }
+    CHECK(c.rho2_max >= far);
+    CHECK(c.rho2_max <= far * (1 + 1e-12L));
+    CHECK(c.rho2_min <= near);
+    CHECK(c.rho2_min >= near * (1 - 1e-6L));  // the sampled edge point is within 1e-4 of an edge's length
+    for (const Eigen::VectorXd& q : sampleW(s.w, 20000, 5)) {
+      const auto f = forwardKinematics<double>(s.m, q);
+      const double r2 = f.p_tip(c.u) * f.p_tip(c.u) + f.p_tip(c.v) * f.p_tip(c.v);
+      CHECK(r2 <= c.rho2_max);
+      CHECK(r2 >= c.rho2_min);
+      if (c.height) CHECK((f.p_tip(c.z) >= c.z_lo && f.p_tip(c.z) <= c.z_hi));
+    }
+  }
+}
+
+// Around alpha_dC's worst case (a corner of W, on the speed sphere, where the enclosure's
+// multiplier bounds work hardest): small boxes hold the witness and random points of the domain
+TEST_CASE("alpha_dC's enclosures hold around its worst case", "[bounds][soundness]") {
+  const Setup s("data/problems/elbow3.yaml");
+  const QuantityKind k = QuantityKind::AlphaDC;
+  CertifyOptions opt;
+  opt.time_limit = 2;
+  const QuantityResult r = certifyQuantity(s.bp, k, opt);
+  const Eigen::VectorXd zw = witnessZ(r);
+  const VariableLayout L = layoutOf(s.bp, k);
+  const VecX<Interval> D = domainBox(s.bp, k);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  long checked = 0;
+  for (int t = 0; t < 60; ++t) {
+    const double w = std::pow(10.0, -1.0 - 3.0 * u01(rng));
+    VecX<Interval> b = D;
+    for (int i = 0; i < L.n + L.nv; ++i) {
+      const double lo = zw(i) - w * u01(rng);
+      b(i) = Interval(std::max(D(i).lo(), lo), std::min(D(i).hi(), lo + w));
+    }
+    const double up = upperOverBox(s.bp, k, b);
+    INFO("box " << t << " width " << w << " upper " << up);
+    CHECK(quantityAt(s.bp, k, zw) <= up);
+    for (int j = 0; j < 100; ++j) {
+      Eigen::VectorXd z(L.size());
+      for (int i = 0; i < L.size(); ++i) z(i) = b(i).lo() + b(i).width() * u01(rng);
+      for (int i = L.n + L.nv; i < L.size(); ++i) z(i) = u01(rng) < 0.5 ? b(i).lo() : b(i).hi();
+      if (!inDomain(s.bp, k, z)) continue;
+      ++checked;
+      CHECK(quantityAt(s.bp, k, z) <= up);
+    }
+  }
+  CHECK(checked > 500);
 }
 
 TEST_CASE("planar 2R, joint limits only: the brackets hold the closed forms", "[bounds][closed-form]") {

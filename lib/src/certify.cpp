@@ -259,6 +259,54 @@ std::vector<bool> jointsMovingTip(const RobotModel& m) {
   return moves;
 }
 
+InvariantConstraints invariantConstraints(const BoundsProblem& p, const VariableLayout& L) {
+  InvariantConstraints c;
+  const Workspace& w = *p.workspace;
+  const RobotModel& m = p.robot();
+  if (!L.drop_first || m.dof() == 0 || m.joints[0].kind != JointKind::Revolute) return c;
+  c.u = w.planeRowU();
+  c.v = w.planeRowV();
+  c.z = w.heightRow();
+  const ChainJoint& j = m.joints[0];
+  Interval a[3];  // the first axis in the base frame
+  for (int r = 0; r < 3; ++r) {
+    a[r] = Interval(0.0);
+    for (int k = 0; k < 3; ++k) a[r] += Interval(j.R_origin(r, k)) * Interval(j.axis(k));
+  }
+  auto zero = [](const Interval& x) { return x.lo() == 0.0 && x.hi() == 0.0; };
+  if (!(zero(a[c.u]) && zero(a[c.v]))) return c;  // the axis is along the height axis
+  if (j.p_origin(c.u) != 0.0 || j.p_origin(c.v) != 0.0) return c;
+  if (w.hasHeight()) {
+    c.height = true;
+    c.z_lo = w.heightLo();
+    c.z_hi = w.heightHi();
+  }
+  const std::vector<Eigen::Vector2d>& P = w.polygon();
+  if (P.size() >= 3) {
+    c.radial = true;
+    Interval hi(0.0);
+    double lo = kInf;
+    for (size_t i = 0; i < P.size(); ++i) {
+      const Eigen::Vector2d& A = P[i];
+      const Eigen::Vector2d& B = P[(i + 1) % P.size()];
+      const Interval ax(A(0)), ay(A(1)), dx = Interval(B(0)) - ax, dy = Interval(B(1)) - ay;
+      const Interval a2 = sqr(ax) + sqr(ay), b2 = sqr(Interval(B(0))) + sqr(Interval(B(1)));
+      hi = Interval(std::max(hi.hi(), a2.hi()));
+      // a lower bound of the squared distance from the axis to edge AB: to its nearer end where
+      // the foot of the perpendicular is proved off the edge, else to its line
+      const Interval ad = ax * dx + ay * dy, bd = Interval(B(0)) * dx + Interval(B(1)) * dy;
+      double e;
+      if (ad.lo() >= 0.0) e = a2.lo();
+      else if (bd.hi() <= 0.0) e = b2.lo();
+      else e = (sqr(ax * dy - ay * dx) / (sqr(dx) + sqr(dy))).lo();
+      lo = std::min(lo, e);
+    }
+    c.rho2_max = hi.hi();
+    c.rho2_min = w.containsTaskPoint(0.0, 0.0) ? 0.0 : std::max(0.0, lo);
+  }
+  return c;
+}
+
 namespace {
 
 // M(theta) with column j computed in the frame of body j ("local frames"). M_ij is a scalar,
@@ -913,6 +961,42 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   const int ns = static_cast<int>(th.size());
   if (n + ns > kMaxDual) return kInf;  // more variables than the duals carry: no bound from this box
   const Centred ct = centredOffsets(box);
+  // W's theta_1-invariant constraints that the box may violate: their values at the centre and
+  // derivatives over the box, for the multiplier bounds below
+  struct Active {
+    Interval hc;
+    std::vector<Interval> dh;  // [slot]
+  };
+  std::vector<Active> active;
+  {
+    const InvariantConstraints ic = invariantConstraints(p, L);
+    if (ic.radial || ic.height) {
+      VecX<IDual> qb(n);
+      VecX<Interval> qc = ct.C.head(n);
+      for (int i = 0; i < n; ++i) qb(i) = IDual(box(i));
+      for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
+      qb(0) = IDual(0.0);  // invariant: see invariantConstraints
+      qc(0) = Interval(0.0);
+      const ChainFrames<IDual> Fb = forwardKinematics<IDual>(p.robot(), qb);
+      const ChainFrames<Interval> Fc = forwardKinematics<Interval>(p.robot(), qc);
+      auto add = [&](const IDual& hb, const Interval& hcv) {
+        if (!(hb.v.hi() > 0.0)) return;  // proved satisfied over the box
+        Active a{hcv, std::vector<Interval>(ns)};
+        for (int s2 = 0; s2 < ns; ++s2) a.dh[s2] = hb.deriv(s2);
+        active.push_back(std::move(a));
+      };
+      if (ic.radial) {
+        const IDual r2b = sqr(Fb.p_tip(ic.u)) + sqr(Fb.p_tip(ic.v));
+        const Interval r2c = sqr(Fc.p_tip(ic.u)) + sqr(Fc.p_tip(ic.v));
+        add(r2b - IDual(ic.rho2_max), r2c - Interval(ic.rho2_max));
+        if (ic.rho2_min > 0.0) add(IDual(ic.rho2_min) - r2b, Interval(ic.rho2_min) - r2c);
+      }
+      if (ic.height) {
+        add(Fb.p_tip(ic.z) - IDual(ic.z_hi), Fc.p_tip(ic.z) - Interval(ic.z_hi));
+        add(IDual(ic.z_lo) - Fb.p_tip(ic.z), Interval(ic.z_lo) - Fc.p_tip(ic.z));
+      }
+    }
+  }
   // parameter vertices: body parameters (where the model is affine in them) and friction
   std::vector<int> bodyV, fricV;
   for (int i : vertexDims(p, QuantityKind::AlphaDC, L, box))
@@ -1052,24 +1136,55 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         first += sqr(Interval(v(j).mag()));
         g2 += sqr(vc(j));
       }
-      double sm_speed = 0.0, sm_theta = 0.0, max_speed = -1.0, max_theta = -1.0;
-      int sp_speed = -1, sp_theta = -1;
+      std::vector<Interval> dgs(cnt), offs(cnt);
       for (int q = 0; q < cnt; ++q) {
-        const Interval off = q < n ? e.S(q) - sci(q) : ct.T(th[q - n]);
-        if (isZero(off)) continue;
-        Interval dg(0.0);
-        for (int j = 0; j < n; ++j) dg += Interval(2.0) * v(j) * vd(j).deriv(q);
-        g2 += dg * off;
-        const double sm = dg.mag() * off.mag();
-        if (q < n) {
-          sm_speed += sm;
-          if (sm > max_speed) max_speed = sm, sp_speed = q;
-        } else {
-          sm_theta += sm;
-          if (sm > max_theta) max_theta = sm, sp_theta = th[q - n];
+        offs[q] = q < n ? e.S(q) - sci(q) : ct.T(th[q - n]);
+        dgs[q] = Interval(0.0);
+        if (isZero(offs[q])) continue;
+        for (int j = 0; j < n; ++j) dgs[q] += Interval(2.0) * v(j) * vd(j).deriv(q);
+      }
+      // the mean-value bound of ||v||^2 - lambda h with h one of W's constraints (h <= 0 on W,
+      // so this bounds ||v||^2 over the box's part in W for any lambda >= 0; lambda = 0: none),
+      // lambda chosen to cancel the gradient along h's: a box across W's boundary, where the
+      // worst case sits, then loses the first-order excess of its part outside W
+      double u = first.hi(), sm_speed = 0.0, sm_theta = 0.0;
+      int sp_speed = -1, sp_theta = -1;
+      for (int c = -1; c < static_cast<int>(active.size()); ++c) {
+        double lambda = 0.0;
+        if (c >= 0) {
+          double fh = 0.0, hh = 0.0;
+          for (int s2 = 0; s2 < ns; ++s2) {
+            fh += dgs[n + s2].mid() * active[c].dh[s2].mid();
+            hh += square(active[c].dh[s2].mid());
+          }
+          if (!(hh > 0.0) || !(fh > 0.0)) continue;
+          lambda = fh / hh;
+        }
+        const Interval lam(lambda);
+        Interval b = g2 - (c >= 0 ? lam * active[c].hc : Interval(0.0));
+        double s_sp = 0.0, s_th = 0.0, m_sp = -1.0, m_th = -1.0;
+        int p_sp = -1, p_th = -1;
+        for (int q = 0; q < cnt; ++q) {
+          if (isZero(offs[q])) continue;
+          const Interval dq = (c >= 0 && q >= n) ? dgs[q] - lam * active[c].dh[q - n] : dgs[q];
+          b += dq * offs[q];
+          const double sm = dq.mag() * offs[q].mag();
+          if (q < n) {
+            s_sp += sm;
+            if (sm > m_sp) m_sp = sm, p_sp = q;
+          } else {
+            s_th += sm;
+            if (sm > m_th) m_th = sm, p_th = th[q - n];
+          }
+        }
+        if (c == -1 || b.hi() < u) {
+          u = std::min(u, b.hi());
+          sm_speed = s_sp;
+          sm_theta = s_th;
+          sp_speed = p_sp;
+          sp_theta = p_th;
         }
       }
-      const double u = std::min(first.hi(), g2.hi());
       if (!(u <= best)) {
         best = u;
         e.smear_speed = sm_speed;
@@ -1524,8 +1639,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     // a box whose bound cannot beat a value attained in the domain is dropped: the witness, or
     // the centre's value when the centre is in the domain (and only then: outside W x V x Pi it
     // is no lower bound of the supremum)
-    const double attained =
-        std::isfinite(e.vc) && e.vc > prune_below && inDomain(p, L, e.c) ? e.vc : prune_below;
+    bool c_in = inDomain(p, L, e.c);
+    const double attained = std::isfinite(e.vc) && e.vc > prune_below && c_in ? e.vc : prune_below;
     Eigen::VectorXd hint;  // alpha_dC: the enclosure's best speeds and parameters, a witness candidate
     const double u = upperOverBox(p, k, L, b, opt.second_order, &split, attained, &hint);
     if (hint.size()) {
@@ -1533,15 +1648,18 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       t.tail(L.nv + L.np) = hint.tail(L.nv + L.np);
       if (inDomain(p, L, t)) {
         const double v = quantityAt(p, k, L, t);
-        if (v > e.vc) {
+        if (v > e.vc || !c_in) {
           e.vc = v;
           e.c = t;
+          c_in = true;
         }
       }
     }
-    // self-check: an enclosure of the box must hold the value at its centre (in or out of W).
-    // A sound enclosure never fails this; a broken one (a bug, or the test-only shrink) does.
-    if (std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
+    // self-check: an enclosure of the box must hold the value at its centre (or at the point
+    // evaluated instead), in or out of W; alpha_dC's (which uses W's constraints, upperDcInner)
+    // only when that point lies in the domain. A sound enclosure never fails this; a broken one
+    // (a bug, or the test-only shrink) does.
+    if ((c_in || !L.inner_speeds) && std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
       throw NumericalError("the enclosure of " + res.key + " over a box is below the value at its centre (" +
                            std::to_string(u) + " < " + std::to_string(e.vc) + "): the certificate would be wrong");
     if (std::isfinite(u) && u <= attained) return e;  // cannot beat a witness
@@ -1730,6 +1848,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
         heap.push(top);  // keeps the heap a cover of the domain
         break;
       }
+      // a half lies in its parent: the parent's bound holds for it too (enclosures need not be
+      // monotone, the inner searches of alpha_dC least of all)
+      for (Evaluated* e : {&ea, &eb})
+        if (e->keep) e->box.upper = std::min(e->box.upper, top.upper);
       apply(ea);
       apply(eb);
       cells += 2;

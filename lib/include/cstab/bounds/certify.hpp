@@ -92,8 +92,9 @@ double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd&
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 // The initial box of z: joint limits, [-s, s]^n for the speeds, the uncertainty box.
 VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k);
-// Rigorous upper bound of the quantity over a box of z intersected with V (ignoring W: valid on
-// every point of the box whose speeds lie in the ball; alpha_dC resolves them inside).
+// Rigorous upper bound of the quantity over the points of a box of z that lie in W x V x Pi.
+// Every quantity's but alpha_dC's holds over the whole box; alpha_dC's resolves the speeds
+// inside the box and uses W's constraints, so points of the box outside V or W may exceed it.
 // With split_dim, also suggests the variable to bisect (largest width x |dG/dz_i|; -1 if none,
 // -2 for the widest side with the parameters included). A caller that will drop the box when the
 // bound is at most `enough` lets the enclosure stop at the first of its bounds that is.
@@ -112,6 +113,19 @@ bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::
 // (checked exactly; anything not proved counts as moving the tip). Boxes on the boundary of W
 // are not split along the others to resolve W.
 std::vector<bool> jointsMovingTip(const RobotModel& m);
+
+// Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
+// theta_1, for quantities that drop it (alpha_dC uses them in its enclosures): when joint 1 turns
+// about the height axis through the origin (checked exactly), the tip's squared distance rho^2
+// from that axis and its height are invariant, and W lies in rho2_min <= rho^2 <= rho2_max (the
+// polygon's nearest and farthest points from the axis, rounded outwards) and in the height
+// range. radial and height say which hold; neither where the check fails.
+struct InvariantConstraints {
+  bool radial = false, height = false;
+  double rho2_min = 0.0, rho2_max = 0.0, z_lo = 0.0, z_hi = 0.0;
+  int u = 0, v = 1, z = 2;  //!< rows of the tip position: the polygon's plane and the height axis
+};
+InvariantConstraints invariantConstraints(const BoundsProblem& p, const VariableLayout& L);
 
 // The class of a z box against W x V for a quantity that does not depend on theta_1
 // (drop_first), i.e. of its projection along theta_1: Inside when some theta_1 of the box puts
