@@ -184,9 +184,9 @@ bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, doub
           else if (r < 0.4) z(i) = b(i).hi();
           else if (r < 0.6 && b(i).contains(0.0)) z(i) = 0.0;
         }
-      // alpha_dC's enclosure holds over the box's part in W x V x Pi, the others' over the box
+      // with inner speeds or W's multipliers an enclosure holds over the box's part in W x V x Pi
       const bool in = inDomain(bp, k, z);
-      if (!in && L.inner_speeds) continue;
+      if (!in && (L.inner_speeds || L.w_multipliers)) continue;
       if (checked && in) ++*checked;
       const double v = quantityAt(bp, k, z);
       if (std::isfinite(v) && v > up) return false;

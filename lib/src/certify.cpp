@@ -775,6 +775,10 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   L.inner_speeds = k == QuantityKind::AlphaDC && L.nv > 0;
   L.drop_first = firstJointInvariant(p.robot(), k);
   L.drop_last = lastJointInvariant(p.robot(), k);
+  if (L.drop_first && k == QuantityKind::AlphaDC) {  // (tried on alpha_M1's matrices: no gain)
+    const InvariantConstraints ic = invariantConstraints(p, L);
+    L.w_multipliers = ic.radial || ic.height;
+  }
   return L;
 }
 
@@ -940,6 +944,93 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<
 // theta: `split_dim`), or 2048 sub-boxes. The result, the largest bound left, is an upper bound
 // of ||v|| over the box intersected with V. `hint` receives the sub-box centre of largest value
 // (theta_dot and parameters; theta is the box centre's) as a witness candidate.
+// W's theta_1-invariant constraints h <= 0 that a box may violate (those not proved satisfied
+// over it): h at the box centre and dh/dz_i over the box (zero for the variables it does not
+// depend on), for the multiplier bounds (VariableLayout::w_multipliers). Empty unless the layout
+// asks for them.
+struct ActiveConstraint {
+  Interval hc;
+  std::vector<Interval> dh;  // [z index]
+};
+std::vector<ActiveConstraint> activeConstraints(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  std::vector<ActiveConstraint> out;
+  if (!L.w_multipliers) return out;
+  const InvariantConstraints ic = invariantConstraints(p, L);
+  if (!ic.radial && !ic.height) return out;
+  const int n = L.n;
+  std::vector<int> th;  // dual slot -> theta index
+  for (int i = 1; i < n; ++i)
+    if (box(i).lo() != box(i).hi()) th.push_back(i);
+  const int ns = static_cast<int>(th.size());
+  if (ns > kMaxDual) return out;
+  VecX<IDual> qb(n);
+  VecX<Interval> qc(n);
+  for (int i = 0; i < n; ++i) {
+    qb(i) = IDual(box(i));
+    qc(i) = Interval(box(i).mid());
+  }
+  for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
+  qb(0) = IDual(0.0);  // invariant: see invariantConstraints
+  qc(0) = Interval(0.0);
+  const ChainFrames<IDual> Fb = forwardKinematics<IDual>(p.robot(), qb);
+  const ChainFrames<Interval> Fc = forwardKinematics<Interval>(p.robot(), qc);
+  auto add = [&](const IDual& hb, const Interval& hcv) {
+    if (!(hb.v.hi() > 0.0)) return;  // proved satisfied over the box
+    ActiveConstraint a{hcv, std::vector<Interval>(box.size(), Interval(0.0))};
+    for (int s = 0; s < ns; ++s) a.dh[th[s]] = hb.deriv(s);
+    out.push_back(std::move(a));
+  };
+  if (ic.radial) {
+    const IDual r2b = sqr(Fb.p_tip(ic.u)) + sqr(Fb.p_tip(ic.v));
+    const Interval r2c = sqr(Fc.p_tip(ic.u)) + sqr(Fc.p_tip(ic.v));
+    add(r2b - IDual(ic.rho2_max), r2c - Interval(ic.rho2_max));
+    if (ic.rho2_min > 0.0) add(IDual(ic.rho2_min) - r2b, Interval(ic.rho2_min) - r2c);
+  }
+  if (ic.height) {
+    add(Fb.p_tip(ic.z) - IDual(ic.z_hi), Fc.p_tip(ic.z) - Interval(ic.z_hi));
+    add(IDual(ic.z_lo) - Fb.p_tip(ic.z), Interval(ic.z_lo) - Fc.p_tip(ic.z));
+  }
+  return out;
+}
+
+// Multipliers mu >= 0 for the active constraints that cancel a gradient g (midpoint estimates,
+// over the variables where `use` holds) along theirs: least squares over each single constraint
+// and each pair (two meet at a corner of W), those with every mu > 0. Any mu >= 0 is valid; these
+// only make the bounds tight.
+std::vector<std::vector<double>> multiplierCandidates(const std::vector<double>& g, const std::vector<ActiveConstraint>& active,
+                                                      const std::vector<bool>& use) {
+  std::vector<std::vector<double>> out;
+  const size_t m = active.size();
+  auto dot = [&](auto fa, auto fb) {
+    double r = 0.0;
+    for (size_t i = 0; i < g.size(); ++i)
+      if (use[i]) r += fa(i) * fb(i);
+    return r;
+  };
+  auto h = [&](size_t c) { return [&, c](size_t i) { return active[c].dh[i].mid(); }; };
+  auto gf = [&](size_t i) { return g[i]; };
+  for (size_t a = 0; a < m; ++a) {
+    const double hh = dot(h(a), h(a)), fh = dot(gf, h(a));
+    if (hh > 0.0 && fh > 0.0) {
+      std::vector<double> mu(m, 0.0);
+      mu[a] = fh / hh;
+      out.push_back(mu);
+    }
+    for (size_t b = a + 1; b < m; ++b) {
+      const double aa = hh, bb = dot(h(b), h(b)), ab = dot(h(a), h(b)), fa = fh, fb = dot(gf, h(b));
+      const double det = aa * bb - ab * ab;
+      if (!(det > 1e-12 * aa * bb)) continue;
+      const double ma = (fa * bb - fb * ab) / det, mb = (fb * aa - fa * ab) / det;
+      if (!(ma > 0.0 && mb > 0.0)) continue;
+      std::vector<double> mu(m, 0.0);
+      mu[a] = ma;
+      mu[b] = mb;
+      out.push_back(mu);
+    }
+  }
+  return out;
+}
+
 struct DcExpansion {
   std::vector<IVector> c, cbox;          // c_ab at theta_c; over the box
   std::vector<std::vector<IVector>> dc;  // [pair][slot]: dc_ab/dtheta over the box
@@ -961,42 +1052,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   const int ns = static_cast<int>(th.size());
   if (n + ns > kMaxDual) return kInf;  // more variables than the duals carry: no bound from this box
   const Centred ct = centredOffsets(box);
-  // W's theta_1-invariant constraints that the box may violate: their values at the centre and
-  // derivatives over the box, for the multiplier bounds below
-  struct Active {
-    Interval hc;
-    std::vector<Interval> dh;  // [slot]
-  };
-  std::vector<Active> active;
-  {
-    const InvariantConstraints ic = invariantConstraints(p, L);
-    if (ic.radial || ic.height) {
-      VecX<IDual> qb(n);
-      VecX<Interval> qc = ct.C.head(n);
-      for (int i = 0; i < n; ++i) qb(i) = IDual(box(i));
-      for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
-      qb(0) = IDual(0.0);  // invariant: see invariantConstraints
-      qc(0) = Interval(0.0);
-      const ChainFrames<IDual> Fb = forwardKinematics<IDual>(p.robot(), qb);
-      const ChainFrames<Interval> Fc = forwardKinematics<Interval>(p.robot(), qc);
-      auto add = [&](const IDual& hb, const Interval& hcv) {
-        if (!(hb.v.hi() > 0.0)) return;  // proved satisfied over the box
-        Active a{hcv, std::vector<Interval>(ns)};
-        for (int s2 = 0; s2 < ns; ++s2) a.dh[s2] = hb.deriv(s2);
-        active.push_back(std::move(a));
-      };
-      if (ic.radial) {
-        const IDual r2b = sqr(Fb.p_tip(ic.u)) + sqr(Fb.p_tip(ic.v));
-        const Interval r2c = sqr(Fc.p_tip(ic.u)) + sqr(Fc.p_tip(ic.v));
-        add(r2b - IDual(ic.rho2_max), r2c - Interval(ic.rho2_max));
-        if (ic.rho2_min > 0.0) add(IDual(ic.rho2_min) - r2b, Interval(ic.rho2_min) - r2c);
-      }
-      if (ic.height) {
-        add(Fb.p_tip(ic.z) - IDual(ic.z_hi), Fc.p_tip(ic.z) - Interval(ic.z_hi));
-        add(IDual(ic.z_lo) - Fb.p_tip(ic.z), Interval(ic.z_lo) - Fc.p_tip(ic.z));
-      }
-    }
-  }
+  const std::vector<ActiveConstraint> active = activeConstraints(p, L, box);
   // parameter vertices: body parameters (where the model is affine in them) and friction
   std::vector<int> bodyV, fricV;
   for (int i : vertexDims(p, QuantityKind::AlphaDC, L, box))
@@ -1149,24 +1205,26 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       // worst case sits, then loses the first-order excess of its part outside W
       double u = first.hi(), sm_speed = 0.0, sm_theta = 0.0;
       int sp_speed = -1, sp_theta = -1;
-      for (int c = -1; c < static_cast<int>(active.size()); ++c) {
-        double lambda = 0.0;
-        if (c >= 0) {
-          double fh = 0.0, hh = 0.0;
-          for (int s2 = 0; s2 < ns; ++s2) {
-            fh += dgs[n + s2].mid() * active[c].dh[s2].mid();
-            hh += square(active[c].dh[s2].mid());
-          }
-          if (!(hh > 0.0) || !(fh > 0.0)) continue;
-          lambda = fh / hh;
-        }
-        const Interval lam(lambda);
-        Interval b = g2 - (c >= 0 ? lam * active[c].hc : Interval(0.0));
+      std::vector<std::vector<double>> mus{std::vector<double>(active.size(), 0.0)};  // first: none
+      if (!active.empty()) {
+        std::vector<double> gz(box.size(), 0.0);
+        for (int s2 = 0; s2 < ns; ++s2) gz[th[s2]] = dgs[n + s2].mid();
+        std::vector<bool> use(box.size(), false);
+        for (int s2 = 0; s2 < ns; ++s2) use[th[s2]] = true;
+        for (auto& mu : multiplierCandidates(gz, active, use)) mus.push_back(std::move(mu));
+      }
+      for (size_t c = 0; c < mus.size(); ++c) {
+        Interval b = g2;
+        for (size_t a = 0; a < active.size(); ++a)
+          if (mus[c][a] > 0.0) b -= Interval(mus[c][a]) * active[a].hc;
         double s_sp = 0.0, s_th = 0.0, m_sp = -1.0, m_th = -1.0;
         int p_sp = -1, p_th = -1;
         for (int q = 0; q < cnt; ++q) {
           if (isZero(offs[q])) continue;
-          const Interval dq = (c >= 0 && q >= n) ? dgs[q] - lam * active[c].dh[q - n] : dgs[q];
+          Interval dq = dgs[q];
+          if (q >= n)
+            for (size_t a = 0; a < active.size(); ++a)
+              if (mus[c][a] > 0.0) dq -= Interval(mus[c][a]) * active[a].dh[th[q - n]];
           b += dq * offs[q];
           const double sm = dq.mag() * offs[q].mag();
           if (q < n) {
@@ -1177,7 +1235,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
             if (sm > m_th) m_th = sm, p_th = th[q - n];
           }
         }
-        if (c == -1 || b.hi() < u) {
+        if (c == 0 || b.hi() < u) {
           u = std::min(u, b.hi());
           sm_speed = s_sp;
           sm_theta = s_th;
@@ -1656,10 +1714,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       }
     }
     // self-check: an enclosure of the box must hold the value at its centre (or at the point
-    // evaluated instead), in or out of W; alpha_dC's (which uses W's constraints, upperDcInner)
-    // only when that point lies in the domain. A sound enclosure never fails this; a broken one
+    // evaluated instead), in or out of W; where the enclosures use W's constraints
+    // (VariableLayout::w_multipliers) only when that point lies in the domain. A sound enclosure never fails this; a broken one
     // (a bug, or the test-only shrink) does.
-    if ((c_in || !L.inner_speeds) && std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
+    if ((c_in || !L.w_multipliers) && std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
       throw NumericalError("the enclosure of " + res.key + " over a box is below the value at its centre (" +
                            std::to_string(u) + " < " + std::to_string(e.vc) + "): the certificate would be wrong");
     if (std::isfinite(u) && u <= attained) return e;  // cannot beat a witness

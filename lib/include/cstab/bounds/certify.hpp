@@ -69,6 +69,9 @@ struct VariableLayout {
   // the speed ball, see docs/bounds.md), never split by the branch-and-bound, and do not enter
   // a box's class against W x V.
   bool inner_speeds = false;
+  // The enclosures subtract multiples of W's theta_1-invariant constraints (InvariantConstraints)
+  // and so hold only over the part of a box in W x V x Pi (alpha_dC, where they exist).
+  bool w_multipliers = false;
   int size() const { return n + nv + np; }
 };
 VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k);
@@ -93,8 +96,8 @@ bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 // The initial box of z: joint limits, [-s, s]^n for the speeds, the uncertainty box.
 VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k);
 // Rigorous upper bound of the quantity over the points of a box of z that lie in W x V x Pi.
-// Every quantity's but alpha_dC's holds over the whole box; alpha_dC's resolves the speeds
-// inside the box and uses W's constraints, so points of the box outside V or W may exceed it.
+// Where the layout has neither inner_speeds nor w_multipliers it holds over the whole box;
+// otherwise points of the box outside V or W may exceed it.
 // With split_dim, also suggests the variable to bisect (largest width x |dG/dz_i|; -1 if none,
 // -2 for the widest side with the parameters included). A caller that will drop the box when the
 // bound is at most `enough` lets the enclosure stop at the first of its bounds that is.
