@@ -1662,6 +1662,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     Box box;
     Eigen::VectorXd c;
     double vc = std::numeric_limits<double>::quiet_NaN();
+    bool c_in = false;  //!< c lies in the domain
   };
   auto evaluate = [&](VecX<Interval> b, int depth, double prune_below, std::vector<Interval> slices) {
     Evaluated e;
@@ -1697,7 +1698,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     // a box whose bound cannot beat a value attained in the domain is dropped: the witness, or
     // the centre's value when the centre is in the domain (and only then: outside W x V x Pi it
     // is no lower bound of the supremum)
-    bool c_in = inDomain(p, L, e.c);
+    bool& c_in = e.c_in;
+    c_in = inDomain(p, L, e.c);
     const double attained = std::isfinite(e.vc) && e.vc > prune_below && c_in ? e.vc : prune_below;
     Eigen::VectorXd hint;  // alpha_dC: the enclosure's best speeds and parameters, a witness candidate
     const double u = upperOverBox(p, k, L, b, opt.second_order, &split, attained, &hint);
@@ -1731,7 +1733,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   };
   // its result, with the shared state held: the witness candidate, then the box unless pruned
   auto apply = [&](Evaluated& e) {
-    if (e.c.size()) consider(e.c, e.vc);
+    if (e.c_in && std::isfinite(e.vc) && (e.vc > best || witness.size() == 0)) {  // consider(), domain known
+      best = e.vc;
+      witness = e.c;
+    }
     if (e.keep && !(std::isfinite(e.box.upper) && e.box.upper <= best)) heap.push(std::move(e.box));
   };
   auto push = [&](const VecX<Interval>& b, int depth) {
@@ -1755,6 +1760,13 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     }
   }
   if (witness.size()) localAscent(p, k, L, witness, best);
+  // coordinate ascent, then Ipopt (0.5 s), from the witness
+  auto polishWitness = [&]() {
+    localAscent(p, k, L, witness, best);
+    RefineOptions ro;
+    ro.time_limit = 0.5;
+    refineWitness(p, k, witness, best, ro);
+  };
   bool unbounded = false;
   auto trySingular = [&]() {
     if (k == QuantityKind::AlphaJI && witness.size() && !unbounded && proveSingularNear(p, L, witness)) unbounded = true;
@@ -1875,10 +1887,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
         U_final = std::max(U_final, top.upper);
         if (!refined_at_final && witness.size()) {  // the supremum is near: make sure the witness gets there
           refined_at_final = true;
-          localAscent(p, k, L, witness, best);
-          RefineOptions ro;
-          ro.time_limit = 0.5;
-          refineWitness(p, k, witness, best, ro);
+          polishWitness();
         }
         continue;
       }
@@ -1969,12 +1978,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   if (failure) std::rethrow_exception(failure);
   if (witness.size() == 0)
     throw InputError("no configuration of the workspace was found for " + res.key + "; expected a reachable W");
-  if (!unbounded) {
-    localAscent(p, k, L, witness, best);
-    RefineOptions ro;  // Ipopt from the final witness: a box centre may have beaten the global search's
-    ro.time_limit = 0.5;
-    refineWitness(p, k, witness, best, ro);
-  }
+  if (!unbounded) polishWitness();  // a box centre may have beaten the global search's witness
   fillWitness(p, L, witness, res);
   res.cells = cells;
   res.lower = best;
