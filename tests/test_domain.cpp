@@ -115,3 +115,15 @@ TEST_CASE("a workspace that the arm cannot reach is an error that says so", "[do
     CHECK(std::string(e.what()).find("reaches") != std::string::npos);
   }
 }
+
+TEST_CASE("a continuous joint's range covers the whole circle", "[domain][interval]") {
+  RobotModel m = planar();
+  m.joints[0].limited = false;  // as the URDF parser sets for a continuous joint
+  const Workspace w(m, WorkspaceSpec{}, "test");
+  const Interval b = w.limitBox()(0);
+  // [-pi, pi] itself: M_PI is the double just below pi, so the box must reach past it
+  CHECK(b.hi() > M_PI);
+  CHECK(b.lo() < -M_PI);
+  CHECK(b.width() < 2.0 * M_PI + 1e-12);
+  CHECK(w.limitBox()(1).lo() == m.joints[1].lower);  // a limited joint keeps its limits
+}

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <sstream>
 
@@ -123,7 +124,10 @@ VecX<Interval> Workspace::limitBox() const {
   VecX<Interval> b(robot_.dof());
   for (int i = 0; i < robot_.dof(); ++i) {
     const ChainJoint& j = robot_.joints[i];
-    b(i) = j.limited ? Interval(j.lower, j.upper) : Interval(-M_PI, M_PI);  // continuous: one turn
+    // continuous: one turn, [-pi, pi] rounded outwards (M_PI is the double just below pi, so
+    // [-M_PI, M_PI] would miss a sliver of the circle)
+    const double pi_up = std::nextafter(M_PI, 4.0);
+    b(i) = j.limited ? Interval(j.lower, j.upper) : Interval(-pi_up, pi_up);
   }
   return b;
 }
