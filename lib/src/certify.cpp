@@ -1203,7 +1203,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       // so this bounds ||v||^2 over the box's part in W for any lambda >= 0; lambda = 0: none),
       // lambda chosen to cancel the gradient along h's: a box across W's boundary, where the
       // worst case sits, then loses the first-order excess of its part outside W
-      double u = first.hi(), sm_speed = 0.0, sm_theta = 0.0;
+      double u = std::isnan(first.hi()) ? kInf : first.hi(), sm_speed = 0.0, sm_theta = 0.0;  // NaN: no bound
       int sp_speed = -1, sp_theta = -1;
       std::vector<std::vector<double>> mus{std::vector<double>(active.size(), 0.0)};  // first: none
       if (!active.empty()) {
@@ -1299,7 +1299,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   for (int count = 0; count < 2048; count += 2) {
     const Sub& top = heap.top();
     if (!(top.upper > enough)) break;                    // the box is settled
-    if (top.upper - lower <= 1e-9 * top.upper) break;    // resolved to rounding
+    if (std::isfinite(top.upper) && top.upper - lower <= 1e-9 * top.upper) break;  // resolved to rounding
     if (top.smear_theta >= top.smear_speed) break;       // theta must be split
     const int d = top.split_speed;
     if (d < 0) break;
