@@ -1330,23 +1330,20 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
 // shrink
 double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                      bool second_order, int* split_dim, double enough = -kInf, Eigen::VectorXd* hint = nullptr) {
-  if (k == QuantityKind::AlphaDC && L.inner_speeds) return upperDcInner(p, L, box, enough, split_dim, hint);
+  // alpha_dC's layout always has inner speeds (layoutOf): its speeds, friction and Coulomb
+  // branches are searched inside upperDcInner
+  if (k == QuantityKind::AlphaDC) return upperDcInner(p, L, box, enough, split_dim, hint);
   const std::vector<int> V = vertexDims(p, k, L, box);
-  const std::vector<Eigen::VectorXd> branches = k == QuantityKind::AlphaDC ? coulombBranches(p, VecX<Interval>(box.segment(L.n, L.nv)))
-                                                                           : std::vector<Eigen::VectorXd>{};
-  if (V.empty() && branches.empty()) return upperCore(p, k, L, box, second_order, split_dim, nullptr, enough);
+  if (V.empty()) return upperCore(p, k, L, box, second_order, split_dim, nullptr, enough);
   double u = -kInf;
-  const size_t nb = std::max<size_t>(branches.size(), 1);
-  for (unsigned mask = 0; mask < (1u << V.size()); ++mask)
-    for (size_t b = 0; b < nb; ++b) {
-      int sd = -1;
-      const double uv = upperCore(p, k, L, vertexOf(box, V, mask), second_order, &sd,
-                                  branches.empty() ? nullptr : &branches[b], enough);
-      if (!(uv <= u)) {  // also takes a NaN or +inf
-        u = uv;
-        if (split_dim) *split_dim = sd;
-      }
+  for (unsigned mask = 0; mask < (1u << V.size()); ++mask) {
+    int sd = -1;
+    const double uv = upperCore(p, k, L, vertexOf(box, V, mask), second_order, &sd, nullptr, enough);
+    if (!(uv <= u)) {  // also takes a NaN or +inf
+      u = uv;
+      if (split_dim) *split_dim = sd;
     }
+  }
   return u;
 }
 
