@@ -442,6 +442,41 @@ TEST_CASE("the parameters enter M affinely: lambda_min(M_pi) is least at a verte
   CHECK_FALSE(c.u.affineOver(c.u.box()));
 }
 
+TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest masses", "[bounds][vertex]") {
+  // alpha_M2's enclosure holds the masses of UncertainModel::growingMasses at their lower ends
+  // (and drops the payload's centre of mass when its mass can be 0): this is the premise.
+  const Setup puma("data/problems/puma560.yaml"), elbow("data/problems/elbow3.yaml");
+  CHECK(puma.u.growingMasses() == std::vector<int>{puma.u.payloadMass()});
+  CHECK(elbow.u.growingMasses().size() == 2);  // the forearm (inertia scaled with its mass) and the payload
+  const Setup expl(writeProblem("cstab-test-elbow3-inertia.yaml", "elbow3.urdf",
+                                "base: base_link, tip: tool, task_space: [x, y, z]}\n"
+                                "workspace: {polygon: [[0.30, -0.15], [0.50, -0.15], [0.50, 0.15], [0.30, 0.15]]}\n"
+                                "uncertainty: {links: {forearm: {mass: [1.0, 3.0], com_offset: [[-0.05, 0.05], 0, 0], "
+                                "inertia: {ixx: [0.01, 0.02], iyy: 0.01, izz: 0.002, ixy: 0, ixz: 0, iyz: 0}}}}\n"));
+  CHECK(expl.u.growingMasses().size() == 1);  // an explicit inertia: a point mass at the centre of mass
+  for (const Setup* s : {&puma, &elbow, &expl}) {
+    const VecX<Interval> P = s->u.box();
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    auto lambdaMin = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& pi) {
+      const auto F = forwardKinematics<double>(s->m, q);
+      const Eigen::MatrixXd M = massMatrix(s->m, F, s->u.bodies<double>(s->m, pi));
+      return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff();
+    };
+    long lighter = 0;
+    for (const Eigen::VectorXd& q : sampleW(s->w, 300, 19)) {
+      Eigen::VectorXd pi(P.size());
+      for (int i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
+      Eigen::VectorXd light = pi;
+      for (int i : s->u.growingMasses()) light(i) = P(i).lo() + (pi(i) - P(i).lo()) * u01(rng);  // any smaller mass
+      const double a = lambdaMin(q, pi), b = lambdaMin(q, light);
+      CHECK(a >= b * (1.0 - 1e-12));
+      lighter += b < a * (1.0 - 1e-9);
+    }
+    CHECK(lighter > 100);  // and a smaller mass does lower it somewhere (the check above can fail)
+  }
+}
+
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
   const Setup s("data/problems/minnesota2.yaml");
   CertifyOptions opt;

@@ -1328,11 +1328,37 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
 // sup over the box of the quantity, vertex by vertex of the parameter box where vertexDims
 // allows it (exact: the supremum over those parameters is at a vertex), without the test-only
 // shrink
+// alpha_M2 = 1 / lambda_min(M_pi) over a box is at most its value over the box with every mass
+// that only makes M_pi grow (UncertainModel::growingMasses) held at the box's lower end, and with
+// the payload's centre of mass held at its centre when that end is 0 (then nothing depends on it).
+// So these sides are never split either.
+VecX<Interval> lightestMasses(const BoundsProblem& p, const VariableLayout& L, VecX<Interval> box) {
+  const int o = L.n + L.nv;
+  for (int i : p.uncertainty->growingMasses()) box(o + i) = Interval(box(o + i).lo());
+  const int pm = p.uncertainty->payloadMass();
+  if (pm >= 0 && box(o + pm).hi() == 0.0)
+    for (int j = 1; j <= 3; ++j) box(o + pm + j) = Interval(box(o + pm + j).mid());
+  return box;
+}
+
+double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
+                       bool second_order, int* split_dim, double enough);
+
 double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                      bool second_order, int* split_dim, double enough = -kInf, Eigen::VectorXd* hint = nullptr) {
   // alpha_dC's layout always has inner speeds (layoutOf): its speeds, friction and Coulomb
   // branches are searched inside upperDcInner
   if (k == QuantityKind::AlphaDC) return upperDcInner(p, L, box, enough, split_dim, hint);
+  if (k == QuantityKind::AlphaM2 && L.np) {
+    const VecX<Interval> light = lightestMasses(p, L, box);
+    if (hint) *hint = centre(light);  // where the box's worst case may lie: a witness candidate
+    return upperUnshrunkAt(p, k, L, light, second_order, split_dim, enough);
+  }
+  return upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough);
+}
+
+double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
+                       bool second_order, int* split_dim, double enough) {
   const std::vector<int> V = vertexDims(p, k, L, box);
   if (V.empty()) return upperCore(p, k, L, box, second_order, split_dim, nullptr, enough);
   double u = -kInf;

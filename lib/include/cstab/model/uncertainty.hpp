@@ -60,6 +60,16 @@ class UncertainModel {
   // in pi, and lambda_min of a matrix affine in pi is concave: their worst cases over the box
   // lie at its vertices.
   bool affineOver(const VecX<Interval>& pi_box) const;
+  // The masses along which M_pi only grows (Loewner order): a mass enters the body parameters as
+  // m times a positive semidefinite spatial inertia (the payload and a link with an explicit
+  // inertia: a point mass at its centre of mass; a link whose inertia scales with its mass: its
+  // nominal unit-mass inertia, when that is proved positive semidefinite). So lambda_min(M_pi)
+  // cannot decrease as one of them grows: alpha_M2's supremum over a box lies at their lower
+  // ends. Indices into pi.
+  const std::vector<int>& growingMasses() const { return growing_masses_; }
+  // The payload's mass index (its centre of mass follows at +1..+3), or -1. At zero payload mass
+  // nothing depends on its centre of mass.
+  int payloadMass() const { return payload_; }
   //! True when parameter i is a joint's friction coefficient (it enters C only, linearly).
   bool isFriction(int i) const {
     for (const Friction& f : friction_)
@@ -92,6 +102,7 @@ class UncertainModel {
   std::string payload_link_;
   int payload_ = -1;
   std::vector<Friction> friction_;
+  std::vector<int> growing_masses_;
   std::vector<double> lo_, hi_, nominal_;
   std::vector<std::string> names_;
 
