@@ -477,6 +477,39 @@ TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest m
   }
 }
 
+TEST_CASE("alpha_M2 of the 6-joint arm: the deflated eigenvalue bound is finite on small boxes and holds", "[bounds][soundness]") {
+  // The PUMA's M has eigenvalues from about 3 down to 4e-5 (the flange's inertia about its
+  // axis): one absolute perturbation radius over M's trailing block never proves lambda_min > 0
+  // on a box wider than about 1e-4 rad. Bounding it direction by direction (deflation) does at
+  // 0.04 rad, and close to the value.
+  const Setup s("data/problems/puma560.yaml");
+  const QuantityKind k = QuantityKind::AlphaM2;
+  const VecX<Interval> D = domainBox(s.bp, k);
+  const VariableLayout L = layoutOf(s.bp, k);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int finite = 0, total = 0;
+  for (const Eigen::VectorXd& q : sampleW(s.w, 12, 29)) {
+    VecX<Interval> b = D;
+    for (int i = 0; i < L.n; ++i) b(i) = Interval(q(i) - 0.02, q(i) + 0.02);
+    const double up = upperOverBox(s.bp, k, b);
+    ++total;
+    if (!std::isfinite(up)) continue;
+    ++finite;
+    double vmax = 0.0;
+    for (int j = 0; j < 300; ++j) {
+      Eigen::VectorXd z(D.size());
+      for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
+      if (j % 2 == 0) z(L.n + s.u.payloadMass()) = 0.0;  // the lightest payload, where the worst case lies
+      vmax = std::max(vmax, quantityAt(s.bp, k, z));
+    }
+    INFO("theta " << q.transpose() << ": upper " << up << ", sampled max " << vmax);
+    CHECK(vmax <= up);
+    CHECK(up <= 1.01 * vmax);
+  }
+  CHECK(finite == total);
+}
+
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
   const Setup s("data/problems/minnesota2.yaml");
   CertifyOptions opt;

@@ -87,6 +87,10 @@ double phiValue(Phi f, double lam) {
   return kInf;
 }
 
+bool isZero(const Interval& t) { return t.lo() == 0.0 && t.hi() == 0.0; }
+// the smaller of two upper bounds, ignoring one that is NaN
+double tighter(double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b); }
+
 inline double square(double x) { return x * x; }
 inline Interval square(const Interval& x) { return sqr(x); }  // non-negative, tighter than x * x
 inline IDual square(const IDual& x) { return sqr(x); }
@@ -498,11 +502,22 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
 
 // lambda_max of every symmetric matrix G = Gc + sum_i D_i t_i with t in T (second order; see
 // the header). Gc, D_i are interval matrices; returns +inf if no bound can be formed.
+//
+// An exactly orthogonal Householder H (built from the midpoint's top eigenvector) turns every
+// member into H G H = [b e^T; e G'] with b <= beta, ||e|| <= E and lambda_max(G') <= mu, so
+//   lambda_max(G) <= lambda_max([beta E; E mu])
+// (x^T G x <= beta x0^2 + 2 |x0| E |y| + mu |y|^2 for a unit x = (x0, y)). mu comes from the
+// same bound applied to G' = H Gc H + sum_i (H D_i H) t_i restricted to the trailing block, and
+// so on down to 1 x 1 (deflation): each level keeps the mean-value structure, so a graded
+// matrix whose eigenvalues span many decades (a 6-joint arm's M, from 3 kg m^2 at the shoulder
+// to 4e-5 at the flange) is bounded direction by direction, where one absolute perturbation
+// radius over the trailing block (Weyl) would swamp its small eigenvalues.
 double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
   const Eigen::Index n = Gc.rows();
   if (n == 1) {
     Interval g = Gc(0, 0);
-    for (size_t i = 0; i < D.size(); ++i) g += D[i](0, 0) * T(i);
+    for (size_t i = 0; i < D.size(); ++i)
+      if (!isZero(T(i))) g += D[i](0, 0) * T(i);
     return g.hi();
   }
   Eigen::MatrixXd A = midpoints(Gc);
@@ -526,12 +541,14 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   IMatrix H(n, n);
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < n; ++j) H(i, j) = Interval(i == j ? 1.0 : 0.0) - two_over * U(i) * U(j);
-  IMatrix B = mul(mul(H, Gc), H);
+  const IMatrix Bc = mul(mul(H, Gc), H);
+  IMatrix B = Bc;
+  std::vector<IMatrix> Dh(D.size());
   for (size_t i = 0; i < D.size(); ++i) {
-    if (T(i).lo() == 0.0 && T(i).hi() == 0.0) continue;
-    const IMatrix Bi = mul(mul(H, D[i]), H);
+    if (isZero(T(i))) continue;
+    Dh[i] = mul(mul(H, D[i]), H);
     for (Eigen::Index a = 0; a < n; ++a)
-      for (Eigen::Index b = 0; b < n; ++b) B(a, b) += Bi(a, b) * T(i);
+      for (Eigen::Index b = 0; b < n; ++b) B(a, b) += Dh[i](a, b) * T(i);
   }
   const double beta = B(0, 0).hi();
   Interval e2(0.0);
@@ -539,8 +556,27 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
     const double mg = std::max(B(0, j).mag(), B(j, 0).mag());
     e2 += sqr(Interval(mg));
   }
-  const double mu = symmetricEigenvalueBounds(IMatrix(B.bottomRightCorner(n - 1, n - 1))).max_upper;
-  if (!std::isfinite(beta) || !std::isfinite(mu) || !std::isfinite(e2.hi())) return kInf;
+  // Both bound lambda_max(G'): one perturbation radius over the block (Weyl), and the deflation,
+  // which costs more and is tried only where Weyl's mu fails to separate G' from beta, or leaves
+  // a visible term e^2 / (beta - mu) while lying far above the centre's second eigenvalue l2
+  // compared with the gap beta - mu (for a matrix without scale disparity it rarely does)
+  if (!std::isfinite(beta) || !std::isfinite(e2.hi())) return kInf;
+  double mu = kInf;
+  if (n > 2) {
+    try {
+      mu = symmetricEigenvalueBounds(IMatrix(B.bottomRightCorner(n - 1, n - 1))).max_upper;
+    } catch (const std::runtime_error&) {  // no near-orthogonal eigenvector basis: deflate instead
+    }
+  }
+  const double l2 = es.eigenvalues()(n - 2);
+  if (!(mu < beta) ||
+      (e2.hi() > 1e-6 * (beta - mu) * (std::fabs(beta) + std::sqrt(e2.hi())) && mu - l2 > 0.5 * (beta - mu))) {
+    std::vector<IMatrix> Dt(D.size());
+    for (size_t i = 0; i < D.size(); ++i)
+      if (!isZero(T(i))) Dt[i] = Dh[i].bottomRightCorner(n - 1, n - 1);  // others are never read
+    mu = tighter(mu, lambdaMaxSecondOrder(IMatrix(Bc.bottomRightCorner(n - 1, n - 1)), Dt, T));
+  }
+  if (!std::isfinite(mu)) return kInf;
   // lambda_max <= (beta + mu + sqrt((beta - mu)^2 + 4 e^2)) / 2, increasing in beta, mu, e^2
   const Interval bI(beta), mI(mu);
   const Interval r = (bI + mI + sqrt_nonneg(sqr(bI - mI) + Interval(4.0) * Interval(e2.hi()))) / Interval(2.0);
@@ -591,7 +627,6 @@ Centred centredOffsets(const VecX<Interval>& box) {
   }
   return out;
 }
-bool isZero(const Interval& t) { return t.lo() == 0.0 && t.hi() == 0.0; }
 
 // A matrix of interval duals in N variables as its value and its partial derivatives D_i.
 struct SplitDual {
@@ -891,8 +926,6 @@ Eigen::VectorXd vertexOf(Eigen::VectorXd z, const VecX<Interval>& b, const std::
   for (size_t j = 0; j < dims.size(); ++j) z(dims[j]) = (mask >> j) & 1u ? b(dims[j]).hi() : b(dims[j]).lo();
   return z;
 }
-// the smaller of two upper bounds, ignoring one that is NaN
-double tighter(double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b); }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                  bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign = nullptr,
