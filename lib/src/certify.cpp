@@ -811,8 +811,8 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   L.drop_first = firstJointInvariant(p.robot(), k);
   L.drop_last = lastJointInvariant(p.robot(), k);
   if (L.drop_first && k == QuantityKind::AlphaDC) {  // (tried on alpha_M1's matrices: no gain)
-    const InvariantConstraints ic = invariantConstraints(p, L);
-    L.w_multipliers = ic.radial || ic.height;
+    L.w_constraints = invariantConstraints(p, L);
+    L.w_multipliers = L.w_constraints.radial || L.w_constraints.height;
   }
   return L;
 }
@@ -988,7 +988,7 @@ struct ActiveConstraint {
 std::vector<ActiveConstraint> activeConstraints(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   std::vector<ActiveConstraint> out;
   if (!L.w_multipliers) return out;
-  const InvariantConstraints ic = invariantConstraints(p, L);
+  const InvariantConstraints& ic = L.w_constraints;
   if (!ic.radial && !ic.height) return out;
   const int n = L.n;
   std::vector<int> th;  // dual slot -> theta index

@@ -59,6 +59,17 @@ namespace testing {
 void setEnclosureShrink(double shrink);
 }  // namespace testing
 
+// Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
+// theta_1, for quantities that drop it (alpha_dC uses them in its enclosures): when joint 1 turns
+// about the height axis through the origin (checked exactly), the tip's squared distance rho^2
+// from that axis and its height are invariant, and W lies in rho2_min <= rho^2 <= rho2_max (the
+// polygon's nearest and farthest points from the axis, rounded outwards) and in the height
+// range. radial and height say which hold; neither where the check fails.
+struct InvariantConstraints {
+  bool radial = false, height = false;
+  double rho2_min = 0.0, rho2_max = 0.0, z_lo = 0.0, z_hi = 0.0;
+  int u = 0, v = 1, z = 2;  //!< rows of the tip position: the polygon's plane and the height axis
+};
 // How a quantity's variables z are laid out: theta (n), then theta_dot (nv), then pi (np).
 struct VariableLayout {
   int n = 0, nv = 0, np = 0;
@@ -72,6 +83,7 @@ struct VariableLayout {
   // The enclosures subtract multiples of W's theta_1-invariant constraints (InvariantConstraints)
   // and so hold only over the part of a box in W x V x Pi (alpha_dC, where they exist).
   bool w_multipliers = false;
+  InvariantConstraints w_constraints;  //!< those constraints (computed once, where w_multipliers)
   int size() const { return n + nv + np; }
 };
 VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k);
@@ -117,17 +129,6 @@ bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::
 // are not split along the others to resolve W.
 std::vector<bool> jointsMovingTip(const RobotModel& m);
 
-// Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
-// theta_1, for quantities that drop it (alpha_dC uses them in its enclosures): when joint 1 turns
-// about the height axis through the origin (checked exactly), the tip's squared distance rho^2
-// from that axis and its height are invariant, and W lies in rho2_min <= rho^2 <= rho2_max (the
-// polygon's nearest and farthest points from the axis, rounded outwards) and in the height
-// range. radial and height say which hold; neither where the check fails.
-struct InvariantConstraints {
-  bool radial = false, height = false;
-  double rho2_min = 0.0, rho2_max = 0.0, z_lo = 0.0, z_hi = 0.0;
-  int u = 0, v = 1, z = 2;  //!< rows of the tip position: the polygon's plane and the height axis
-};
 InvariantConstraints invariantConstraints(const BoundsProblem& p, const VariableLayout& L);
 
 // The class of a z box against W x V for a quantity that does not depend on theta_1
