@@ -88,6 +88,14 @@ double phiValue(Phi f, double lam) {
 }
 
 bool isZero(const Interval& t) { return t.lo() == 0.0 && t.hi() == 0.0; }
+
+// Two enclosures of one value (a mean-value form and the natural one): their intersection
+// encloses it too. They are disjoint only through a bug elsewhere; then their hull, and the
+// branch-and-bound's self-check will tell.
+Interval meet(const Interval& a, const Interval& b) {
+  const double lo = std::max(a.lo(), b.lo()), hi = std::min(a.hi(), b.hi());
+  return lo <= hi ? Interval(lo, hi) : hull(a, b);
+}
 // the smaller of two upper bounds, ignoring one that is NaN
 double tighter(double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? a : std::min(a, b); }
 
@@ -443,15 +451,14 @@ VecX<S> deltaBias(const BoundsProblem& p, const VariableLayout& L, VecX<S> q, co
 
 template <class S>
 MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z,
-                const Eigen::VectorXd* coulomb_sign = nullptr, bool as_vector = false);
+                bool as_vector = false);
 
 // beta_Kin and alpha_dC are norms of a vector v(z) (the tip's task position; C-bar - C_pi), and
 // G = v^T v (1 x 1): v itself, generic in S.
 bool isVectorNorm(QuantityKind k) { return k == QuantityKind::BetaKin || k == QuantityKind::AlphaDC; }
 template <class S>
-VecX<S> normVector(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z,
-                   const Eigen::VectorXd* coulomb_sign = nullptr) {
-  const MatX<S> v = gMatrix<S>(p, k, L, z, coulomb_sign, true);
+VecX<S> normVector(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z) {
+  const MatX<S> v = gMatrix<S>(p, k, L, z, true);
   return VecX<S>(v.col(0));
 }
 
@@ -459,7 +466,7 @@ VecX<S> normVector(const BoundsProblem& p, QuantityKind k, const VariableLayout&
 // `as_vector` (beta_Kin, alpha_dC only) the column v instead of G = v^T v.
 template <class S>
 MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<S>& z,
-                const Eigen::VectorXd* coulomb_sign, bool as_vector) {
+                bool as_vector) {
   const RobotModel& m = p.robot();
   VecX<S> q = z.head(L.n);
   if (L.drop_first) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
@@ -468,7 +475,7 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     const VecX<S> qd = z.segment(L.n, L.nv);
     const VecX<S> pi = z.tail(L.np);
     VecX<S> d = deltaBias<S>(p, L, q, qd, pi, true);
-    if (L.np) d = d - p.uncertainty->frictionTorque(pi, qd, coulomb_sign);
+    if (L.np) d = d - p.uncertainty->frictionTorque(pi, qd, nullptr);  // Coulomb: sign(theta_dot)
     const MatX<S> v = d;
     return as_vector ? v : gram(v);
   }
@@ -928,8 +935,7 @@ Eigen::VectorXd vertexOf(Eigen::VectorXd z, const VecX<Interval>& b, const std::
 }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                 bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign = nullptr,
-                 double enough = -kInf);
+                 bool second_order, int* split_dim, double enough = -kInf);
 
 // The branches of the Coulomb law over the box, one sign vector each (alpha_dC with friction):
 // sign(theta_dot_j) is +1, -1 or, at rest, any value of [-1, 1]. The quantity is a norm of a
@@ -956,6 +962,16 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<
     out.swap(next);
   }
   return out;
+}
+
+// theta_dot = e_a + e_b in S (a or b < 0: left out), the speeds at which deltaBias gives the
+// coefficients of its quadratic form
+template <class S> VecX<S> unitSpeeds(int n, int a, int b) {
+  VecX<S> e(n);
+  for (int i = 0; i < n; ++i) e(i) = S(0.0);
+  if (a >= 0) e(a) = S(1.0);
+  if (b >= 0) e(b) = S(1.0);
+  return e;
 }
 
 // alpha_dC with the speeds resolved inside the enclosure (VariableLayout::inner_speeds).
@@ -985,24 +1001,17 @@ struct ActiveConstraint {
   Interval hc;
   std::vector<Interval> dh;  // [z index]
 };
-std::vector<ActiveConstraint> activeConstraints(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+// th: dual slot -> theta index and qb: theta over the box with those slots (upperDcInner's)
+std::vector<ActiveConstraint> activeConstraints(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box,
+                                                const std::vector<int>& th, VecX<IDual> qb) {
   std::vector<ActiveConstraint> out;
   if (!L.w_multipliers) return out;
   const InvariantConstraints& ic = L.w_constraints;
   if (!ic.radial && !ic.height) return out;
   const int n = L.n;
-  std::vector<int> th;  // dual slot -> theta index
-  for (int i = 1; i < n; ++i)
-    if (box(i).lo() != box(i).hi()) th.push_back(i);
   const int ns = static_cast<int>(th.size());
-  if (ns > kMaxDual) return out;
-  VecX<IDual> qb(n);
   VecX<Interval> qc(n);
-  for (int i = 0; i < n; ++i) {
-    qb(i) = IDual(box(i));
-    qc(i) = Interval(box(i).mid());
-  }
-  for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
+  for (int i = 0; i < n; ++i) qc(i) = Interval(box(i).mid());
   qb(0) = IDual(0.0);  // invariant: see invariantConstraints
   qc(0) = Interval(0.0);
   const ChainFrames<IDual> Fb = forwardKinematics<IDual>(p.robot(), qb);
@@ -1085,7 +1094,6 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   const int ns = static_cast<int>(th.size());
   if (n + ns > kMaxDual) return kInf;  // more variables than the duals carry: no bound from this box
   const Centred ct = centredOffsets(box);
-  const std::vector<ActiveConstraint> active = activeConstraints(p, L, box);
   // parameter vertices: body parameters (where the model is affine in them) and friction
   std::vector<int> bodyV, fricV;
   for (int i : vertexDims(p, QuantityKind::AlphaDC, L, box))
@@ -1094,12 +1102,12 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b) pairs.emplace_back(a, b);
   const int np = static_cast<int>(pairs.size());
-  auto unitI = [&](int a, int b) {
-    VecX<Interval> e = VecX<Interval>::Constant(n, Interval(0.0));
-    if (a >= 0) e(a) = Interval(1.0);
-    if (b >= 0) e(b) = Interval(1.0);
-    return e;
-  };
+  auto unitI = [&](int a, int b) { return unitSpeeds<Interval>(n, a, b); };
+  auto unitD = [&](int a, int b) { return unitSpeeds<IDual>(n, a, b); };
+  VecX<IDual> qb(n);  // theta over the box, the varying angles as dual variables
+  for (int i = 0; i < n; ++i) qb(i) = IDual(box(i));
+  for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
+  const std::vector<ActiveConstraint> active = activeConstraints(p, L, box, th, qb);
   // expansions, one per vertex of the body parameters
   std::vector<DcExpansion> X;
   std::vector<VecX<Interval>> bodyPi;
@@ -1108,17 +1116,8 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     bodyPi.push_back(pib);
     DcExpansion E;
     const VecX<Interval> qc = ct.C.head(n);
-    VecX<IDual> qb(n), pid(L.np);
-    for (int i = 0; i < n; ++i) qb(i) = IDual(box(i));
-    for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
+    VecX<IDual> pid(L.np);
     for (int i = 0; i < L.np; ++i) pid(i) = IDual(pib(i));
-    auto unitD = [&](int a, int b) {
-      VecX<IDual> e(n);
-      for (int i = 0; i < n; ++i) e(i) = IDual(0.0);
-      if (a >= 0) e(a) = IDual(1.0);
-      if (b >= 0) e(b) = IDual(1.0);
-      return e;
-    };
     // an IVector's value and slot derivatives from duals; the value over the box intersected
     // with the mean-value form from the centre
     auto fill = [&](const VecX<Interval>& at_c, const VecX<IDual>& over, IVector& cc, IVector& cb, std::vector<IVector>& d) {
@@ -1131,9 +1130,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
           d[s](j) = over(j).deriv(s);
           mv += d[s](j) * ct.T(th[s]);
         }
-        const Interval& nat = over(j).v;
-        const double lo = std::max(mv.lo(), nat.lo()), hi = std::min(mv.hi(), nat.hi());
-        cb(j) = lo <= hi ? Interval(lo, hi) : mv;
+        cb(j) = meet(mv, over(j).v);
       }
     };
     const VecX<Interval> zeroI = unitI(-1, -1);
@@ -1219,9 +1216,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         Interval mv = vc(j);
         for (int a = 0; a < n; ++a) mv += vd(j).deriv(a) * (e.S(a) - sci(a));
         for (int s = 0; s < ns; ++s) mv += vd(j).deriv(n + s) * ct.T(th[s]);
-        const Interval& nat = vd(j).v;
-        const double lo = std::max(mv.lo(), nat.lo()), hi = std::min(mv.hi(), nat.hi());
-        v(j) = lo <= hi ? Interval(lo, hi) : mv;
+        v(j) = meet(mv, vd(j).v);
         first += sqr(Interval(v(j).mag()));
         g2 += sqr(vc(j));
       }
@@ -1393,11 +1388,11 @@ double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayou
 double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                        bool second_order, int* split_dim, double enough) {
   const std::vector<int> V = vertexDims(p, k, L, box);
-  if (V.empty()) return upperCore(p, k, L, box, second_order, split_dim, nullptr, enough);
+  if (V.empty()) return upperCore(p, k, L, box, second_order, split_dim, enough);
   double u = -kInf;
   for (unsigned mask = 0; mask < (1u << V.size()); ++mask) {
     int sd = -1;
-    const double uv = upperCore(p, k, L, vertexOf(box, V, mask), second_order, &sd, nullptr, enough);
+    const double uv = upperCore(p, k, L, vertexOf(box, V, mask), second_order, &sd, enough);
     if (!(uv <= u)) {  // also takes a NaN or +inf
       u = uv;
       if (split_dim) *split_dim = sd;
@@ -1485,14 +1480,14 @@ namespace {
 //                                                            v_j -> v_j(c) as the box shrinks),
 // the second being the older form with the natural enclosure of v replaced by the tighter v_j.
 double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                              const Eigen::VectorXd* coulomb_sign, int* split_dim) {
+                              int* split_dim) {
   const int N = L.size();
   const DualSlots slots = dualSlots(L, box);
-  const VecX<IDual> vd = normVector<IDual>(p, k, L, dualsOver(box, slots), coulomb_sign);
+  const VecX<IDual> vd = normVector<IDual>(p, k, L, dualsOver(box, slots));
   const Centred ct = centredOffsets(box);
   const VecX<Interval>& C = ct.C;
   const VecX<Interval>& T = ct.T;
-  const VecX<Interval> vc = normVector<Interval>(p, k, L, C, coulomb_sign);
+  const VecX<Interval> vc = normVector<Interval>(p, k, L, C);
   const Eigen::Index nv = vd.size();
   VecX<Interval> v(nv);
   Interval first(0.0), g(0.0);
@@ -1500,9 +1495,7 @@ double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const Vari
     Interval mv = vc(j);
     for (int i = 0; i < N; ++i)
       if (!isZero(T(i))) mv += slots.deriv(vd(j), i) * T(i);
-    const Interval& nat = vd(j).v;  // both enclose v_j over the box: so does their intersection
-    v(j) = Interval(std::max(mv.lo(), nat.lo()), std::min(mv.hi(), nat.hi()));
-    if (v(j).lo() > v(j).hi()) v(j) = mv;  // disjoint only through a bug elsewhere; the self-check will tell
+    v(j) = meet(mv, vd(j).v);
     first += sqr(Interval(v(j).mag()));
     g += sqr(vc(j));
   }
@@ -1522,19 +1515,19 @@ double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const Vari
 }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                 bool second_order, int* split_dim, const Eigen::VectorXd* coulomb_sign, double enough) {
+                 bool second_order, int* split_dim, double enough) {
   if (split_dim) *split_dim = -1;
   const int N = L.size();
   if (dualSlots(L, box).count > kMaxDual) second_order = false;
   double lam = kInf;
   try {
     if (second_order && isVectorNorm(k)) {
-      lam = normSquaredSecondOrder(p, k, L, box, coulomb_sign, split_dim);
+      lam = normSquaredSecondOrder(p, k, L, box, split_dim);
     } else if (!second_order) {
-      lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box, coulomb_sign)).max_upper;
+      lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box)).max_upper;
     } else {
       const DualSlots slots = dualSlots(L, box);
-      const SplitDual GD = splitDual(gMatrix<IDual>(p, k, L, dualsOver(box, slots), coulomb_sign), slots);
+      const SplitDual GD = splitDual(gMatrix<IDual>(p, k, L, dualsOver(box, slots)), slots);
       const IMatrix& Gbox = GD.value;
       const std::vector<IMatrix>& D = GD.D;
       const Eigen::Index n = Gbox.rows();
@@ -1555,7 +1548,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       }
       if (!(phiUpper(phiOf(k), lam) <= enough)) {  // else the first-order bound settles the box
         const Centred ct = centredOffsets(box);
-        const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C, coulomb_sign);
+        const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C);
         lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
       }
     }
@@ -1563,7 +1556,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
     // an interval pivot or divisor contained 0 somewhere: keep whatever bound was formed
     if (second_order && !std::isfinite(lam)) {
       try {
-        lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box, coulomb_sign)).max_upper;
+        lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box)).max_upper;
       } catch (const std::domain_error&) {
         lam = kInf;
       }
