@@ -9,3 +9,5 @@ target_link_libraries(bench_model PRIVATE cstab::model benchmark::benchmark ${or
 target_include_directories(bench_model PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 add_executable(tightness tightness.cpp)
 target_link_libraries(tightness PRIVATE cstab::bounds)
+add_executable(enclosure_cost enclosure_cost.cpp)
+target_link_libraries(enclosure_cost PRIVATE cstab::bounds)
