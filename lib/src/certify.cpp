@@ -564,9 +564,12 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
     e2 += sqr(Interval(mg));
   }
   // Both bound lambda_max(G'): one perturbation radius over the block (Weyl), and the deflation,
-  // which costs more and is tried only where Weyl's mu fails to separate G' from beta, or leaves
-  // a visible term e^2 / (beta - mu) while lying far above the centre's second eigenvalue l2
-  // compared with the gap beta - mu (for a matrix without scale disparity it rarely does)
+  // which costs more. The deflation is tried only where the block is graded: some of its
+  // eigenvalues (at the centre) are far larger in magnitude than its top one l2 and the gap to
+  // the top of G, so Weyl's radius, set by the large ones, is poor for l2. And only where
+  // Weyl's mu fails to separate G' from beta, or leaves a visible term e^2 / (beta - mu) while
+  // lying far above l2 compared with the gap beta - mu. (A matrix without scale disparity, such
+  // as alpha_J's J^T J, is left to Weyl: the deflation costs there without gaining.)
   if (!std::isfinite(beta) || !std::isfinite(e2.hi())) return kInf;
   double mu = kInf;
   if (n > 2) {
@@ -575,9 +578,11 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
     } catch (const std::runtime_error&) {  // no near-orthogonal eigenvector basis: deflate instead
     }
   }
-  const double l2 = es.eigenvalues()(n - 2);
-  if (!(mu < beta) ||
-      (e2.hi() > 1e-6 * (beta - mu) * (std::fabs(beta) + std::sqrt(e2.hi())) && mu - l2 > 0.5 * (beta - mu))) {
+  const Eigen::VectorXd& lc = es.eigenvalues();  // ascending
+  const double l2 = lc(n - 2);
+  const bool graded = std::max(std::fabs(lc(0)), std::fabs(l2)) > 8.0 * (std::fabs(l2) + std::fabs(lc(n - 1) - l2));
+  if (graded && (!(mu < beta) || (e2.hi() > 1e-6 * (beta - mu) * (std::fabs(beta) + std::sqrt(e2.hi())) &&
+                                  mu - l2 > 0.5 * (beta - mu)))) {
     std::vector<IMatrix> Dt(D.size());
     for (size_t i = 0; i < D.size(); ++i)
       if (!isZero(T(i))) Dt[i] = Dh[i].bottomRightCorner(n - 1, n - 1);  // others are never read
