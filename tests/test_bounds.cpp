@@ -216,6 +216,66 @@ TEST_CASE("box enclosures hold random points of their boxes; a shrunk enclosure 
 // alpha_dC resolves the speeds inside each box (a search over sub-boxes of the speed ball): the
 // worst case sits on the ball's surface, so boxes straddling it are checked with points on the
 // sphere, at the parameter box's corners and on both sides of theta_dot_j = 0 (the Coulomb law)
+// The enclosures are second order: the excess of a box's bound over the quantity's maximum on
+// the box (its vertices and random points; a near-linear function peaks at a vertex) falls like
+// the square of the width. A first-order bound (say, a second-order path that silently returns
+// +inf or is skipped) falls like the width and fails the factor below.
+TEST_CASE("box enclosures are second order: a 4x smaller box has a much smaller excess", "[bounds][order]") {
+  struct Case {
+    const char* path;
+    std::vector<QuantityKind> kinds;
+  };
+  const std::vector<Case> cases = {
+      {"data/problems/planar2r.yaml",
+       {QuantityKind::AlphaM, QuantityKind::AlphaJI, QuantityKind::AlphaJ, QuantityKind::BetaKin, QuantityKind::AlphaM2}},
+      {"data/problems/elbow3.yaml", {QuantityKind::AlphaM, QuantityKind::AlphaJI, QuantityKind::AlphaJ, QuantityKind::AlphaM2}}};
+  for (const Case& c : cases) {
+    const Setup s(c.path);
+    for (QuantityKind k : c.kinds) {
+      INFO(c.path << " " << quantityKey(k));
+      const VariableLayout L = layoutOf(s.bp, k);
+      const VecX<Interval> D = domainBox(s.bp, k);
+      std::mt19937 rng(31);
+      std::uniform_real_distribution<double> u01(0.0, 1.0);
+      auto excess = [&](const Eigen::VectorXd& z, double h) {
+        VecX<Interval> b = D;
+        for (int i = 0; i < L.n; ++i) b(i) = Interval(z(i) - h, z(i) + h);
+        for (int i = L.n; i < L.size(); ++i) b(i) = Interval(z(i));  // parameters at a point
+        double vmax = -std::numeric_limits<double>::infinity();
+        for (unsigned mask = 0; mask < (1u << L.n); ++mask) {
+          Eigen::VectorXd v = z;
+          for (int i = 0; i < L.n; ++i) v(i) = (mask >> i) & 1u ? b(i).hi() : b(i).lo();
+          vmax = std::max(vmax, quantityAt(s.bp, k, v));
+        }
+        for (int j = 0; j < 200; ++j) {
+          Eigen::VectorXd v = z;
+          for (int i = 0; i < L.n; ++i) v(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
+          vmax = std::max(vmax, quantityAt(s.bp, k, v));
+        }
+        return upperOverBox(s.bp, k, b) - vmax;
+      };
+      double log_ratio = 0.0;
+      int used = 0;
+      for (const Eigen::VectorXd& q : sampleW(s.w, 20, 37)) {
+        Eigen::VectorXd z(L.size());
+        z.head(L.n) = q;
+        for (int i = L.n; i < L.size(); ++i) z(i) = D(i).mid();
+        const double e1 = excess(z, 0.02), e2 = excess(z, 0.005);
+        REQUIRE(std::isfinite(e1));
+        CHECK(e2 >= 0.0);
+        if (e1 > 0.0 && e2 > 0.0) {
+          log_ratio += std::log(e1 / e2);
+          ++used;
+        }
+      }
+      REQUIRE(used >= 10);
+      const double ratio = std::exp(log_ratio / used);
+      INFO("excess(h = 0.02) / excess(h = 0.005), geometric mean over " << used << " boxes: " << ratio);
+      CHECK(ratio > 8.0);  // 16 for second order, 4 for first
+    }
+  }
+}
+
 TEST_CASE("alpha_dC's inner speed search holds points on the speed sphere", "[bounds][soundness]") {
   for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml"}) {
     const Setup s(path);

@@ -581,8 +581,9 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   const Eigen::VectorXd& lc = es.eigenvalues();  // ascending
   const double l2 = lc(n - 2);
   const bool graded = std::max(std::fabs(lc(0)), std::fabs(l2)) > 8.0 * (std::fabs(l2) + std::fabs(lc(n - 1) - l2));
-  if (graded && (!(mu < beta) || (e2.hi() > 1e-6 * (beta - mu) * (std::fabs(beta) + std::sqrt(e2.hi())) &&
-                                  mu - l2 > 0.5 * (beta - mu)))) {
+  if (!std::isfinite(mu) ||  // a 1 x 1 block (exact, cheap), or Weyl failed
+      (graded && (!(mu < beta) || (e2.hi() > 1e-6 * (beta - mu) * (std::fabs(beta) + std::sqrt(e2.hi())) &&
+                                   mu - l2 > 0.5 * (beta - mu))))) {
     std::vector<IMatrix> Dt(D.size());
     for (size_t i = 0; i < D.size(); ++i)
       if (!isZero(T(i))) Dt[i] = Dh[i].bottomRightCorner(n - 1, n - 1);  // others are never read
