@@ -1359,9 +1359,6 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   return top.upper;
 }
 
-// sup over the box of the quantity, vertex by vertex of the parameter box where vertexDims
-// allows it (exact: the supremum over those parameters is at a vertex), without the test-only
-// shrink
 // alpha_M2 = 1 / lambda_min(M_pi) over a box is at most its value over the box with every mass
 // that only makes M_pi grow (UncertainModel::growingMasses) held at the box's lower end, and with
 // the payload's centre of mass held at its centre when that end is 0 (then nothing depends on it).
@@ -1378,6 +1375,9 @@ VecX<Interval> lightestMasses(const BoundsProblem& p, const VariableLayout& L, V
 double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                        bool second_order, int* split_dim, double enough);
 
+// sup over the box of the quantity, without the test-only shrink: alpha_dC by its inner search,
+// alpha_M2 at the lightest masses, then (upperUnshrunkAt) vertex by vertex of the parameter box
+// where vertexDims allows it (exact: the supremum over those parameters is at a vertex)
 double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                      bool second_order, int* split_dim, double enough = -kInf, Eigen::VectorXd* hint = nullptr) {
   // alpha_dC's layout always has inner speeds (layoutOf): its speeds, friction and Coulomb
