@@ -797,3 +797,60 @@ TEST_CASE("theta_1 slices keep every configuration of W and an inside slice is i
   CHECK(classes[static_cast<int>(BoxClass::Outside)] > 10);
   CHECK(classes[static_cast<int>(BoxClass::Boundary)] > 10);
 }
+
+TEST_CASE("an axisymmetric last body: M and M_pi do not depend on theta_n, and the check says so only where it holds",
+          "[bounds][invariance]") {
+  // alpha_M, alpha_M1 and alpha_M2 drop theta_n (VariableLayout::drop_last) where
+  // UncertainModel::bodySymmetricAboutAxis proves the last body symmetric about its axis for every
+  // pi: the PUMA's flange, whose payload sits on the axis. The invariance is checked here on
+  // random configurations and parameters, independently of the check.
+  auto variesWithLast = [](const Setup& s, unsigned seed) {  // max relative change of M_pi as theta_n moves
+    const VecX<Interval> P = s.u.box();
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const VecX<Interval> lim = s.w.limitBox();
+    double worst = 0.0;
+    for (int t = 0; t < 200; ++t) {
+      Eigen::VectorXd q(lim.size()), pi(P.size());
+      for (int i = 0; i < lim.size(); ++i) q(i) = lim(i).lo() + (lim(i).hi() - lim(i).lo()) * u01(rng);
+      for (int i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
+      const std::vector<BodyParams<double>> bodies = s.u.bodies<double>(s.m, pi);
+      const Eigen::MatrixXd M0 = massMatrix(s.m, forwardKinematics<double>(s.m, q), bodies);
+      q(lim.size() - 1) = lim(lim.size() - 1).lo() + (lim(lim.size() - 1).hi() - lim(lim.size() - 1).lo()) * u01(rng);
+      const Eigen::MatrixXd M1 = massMatrix(s.m, forwardKinematics<double>(s.m, q), bodies);
+      worst = std::max(worst, (M1 - M0).norm() / M0.norm());
+    }
+    return worst;
+  };
+  const Setup puma("data/problems/puma560.yaml");
+  const int last = puma.m.dof() - 1;
+  CHECK(puma.u.bodySymmetricAboutAxis(puma.m, last));
+  CHECK(UncertainModel().bodySymmetricAboutAxis(puma.m, last));  // the nominal flange
+  CHECK(puma.u.bodySymmetricAboutAxis(puma.m, last - 1));  // link 5 is symmetric about its axis too
+  CHECK_FALSE(puma.u.bodySymmetricAboutAxis(puma.m, 2));  // link 3 (the forearm) is not
+  for (QuantityKind k : {QuantityKind::AlphaM, QuantityKind::AlphaM1, QuantityKind::AlphaM2}) CHECK(layoutOf(puma.bp, k).drop_last);
+  CHECK(variesWithLast(puma, 3) < 1e-13);
+
+  const std::string arm = "base: base_link, tip: flange, task_space: [x, y, z, rx, ry, rz]}\n"
+                          "workspace: {polygon: [[0.35, -0.15], [0.65, -0.15], [0.65, 0.15], [0.35, 0.15]], height: [0.0, 0.1]}\n";
+  const Setup off(writeProblem("cstab-test-puma-offaxis.yaml", "puma560.urdf",
+                               arm + "uncertainty: {payload: {link: link6, mass: [0.0, 1.0], com: [[0.0, 0.02], 0, [0.0, 0.05]]}}\n"));
+  CHECK_FALSE(off.u.bodySymmetricAboutAxis(off.m, last));
+  CHECK_FALSE(layoutOf(off.bp, QuantityKind::AlphaM2).drop_last);
+  CHECK(layoutOf(off.bp, QuantityKind::AlphaM).drop_last);  // M-bar is the nominal arm's
+  CHECK(variesWithLast(off, 5) > 1e-6);  // the invariance test above can fail
+  const Setup expl(writeProblem("cstab-test-puma-inertia.yaml", "puma560.urdf",
+                                arm + "uncertainty: {links: {link6: {inertia: {ixx: [1.4e-4, 1.6e-4], iyy: 1.5e-4, izz: 4e-5, "
+                                      "ixy: 0, ixz: 0, iyz: 0}}}}\n"));
+  CHECK_FALSE(expl.u.bodySymmetricAboutAxis(expl.m, last));
+  const Setup mass(writeProblem("cstab-test-puma-mass.yaml", "puma560.urdf",
+                                arm + "uncertainty: {links: {link6: {mass: [0.05, 0.2], com_offset: [0, 0, [-0.01, 0.01]]}}}\n"));
+  CHECK(mass.u.bodySymmetricAboutAxis(mass.m, last));  // a scaled inertia and a centre of mass along the axis
+  CHECK(variesWithLast(mass, 7) < 1e-13);
+  for (const char* path : {"data/problems/planar2r.yaml", "data/problems/elbow3.yaml", "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    CAPTURE(path);
+    CHECK_FALSE(s.u.bodySymmetricAboutAxis(s.m, s.m.dof() - 1));
+    CHECK(variesWithLast(s, 9) > 1e-6);
+  }
+}

@@ -229,9 +229,17 @@ template <class S> void shiftToMassCentreJoint(const RobotModel& m, ChainFrames<
 
 // Does the quantity stay the same when the last joint moves? The tip position and the task
 // Jacobian do not when the last joint is revolute and the tip lies on its axis (then neither
-// p_tip nor any joint axis moves with it): checked exactly, as above.
-bool lastJointInvariant(const RobotModel& m, QuantityKind k) {
+// p_tip nor any joint axis moves with it): checked exactly, as above. M-bar and M_pi do not when
+// the last body is symmetric about that axis for every pi (UncertainModel::bodySymmetricAboutAxis:
+// the PUMA's flange with its payload on the axis), whatever the tip does.
+bool lastJointInvariant(const BoundsProblem& p, QuantityKind k) {
+  const RobotModel& m = p.robot();
   if (m.dof() < 2) return false;
+  if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) {
+    const UncertainModel none;  // the nominal body
+    const bool with_pi = k != QuantityKind::AlphaM && p.uncertain();
+    return (with_pi ? *p.uncertainty : none).bodySymmetricAboutAxis(m, m.dof() - 1);
+  }
   if (k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI && k != QuantityKind::BetaKin) return false;
   const ChainJoint& j = m.joints[m.dof() - 1];
   if (j.kind != JointKind::Revolute) return false;
@@ -822,7 +830,7 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   if (k == QuantityKind::AlphaDC) L.nv = L.n;
   L.inner_speeds = k == QuantityKind::AlphaDC && L.nv > 0;
   L.drop_first = firstJointInvariant(p.robot(), k);
-  L.drop_last = lastJointInvariant(p.robot(), k);
+  L.drop_last = lastJointInvariant(p, k);
   if (L.drop_first && k == QuantityKind::AlphaDC) {  // (tried on alpha_M1's matrices: no gain)
     L.w_constraints = invariantConstraints(p, L);
     L.w_multipliers = L.w_constraints.radial || L.w_constraints.height;
@@ -1417,6 +1425,7 @@ double sigmaMaxDeltaM(const BoundsProblem& p, const VariableLayout& L, const Vec
     const VecX<Interval> z = vertexOf(box, V, mask);
     VecX<Interval> q = z.head(L.n);
     if (L.drop_first) q(0) = Interval(0.0);
+    if (L.drop_last) q(L.n - 1) = Interval(0.0);
     const std::vector<BodyParams<Interval>> act = p.uncertainty->bodies<Interval>(p.robot(), VecX<Interval>(z.tail(L.np)));
     std::vector<BodyParams<Interval>> diff = nom;
     for (size_t i = 0; i < diff.size(); ++i) diff[i] = {nom[i].m - act[i].m, nom[i].h - act[i].h, nom[i].I_O - act[i].I_O};
@@ -1439,11 +1448,13 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
   const VecX<IDual> Z = dualsOver(box, slots);
   VecX<IDual> qd = Z.head(L.n);
   if (L.drop_first) qd(0) = IDual(Interval(0.0));
+  if (L.drop_last) qd(L.n - 1) = IDual(Interval(0.0));
   const SplitDual Mbar = splitDual(massMatrixLocal(m, qd, nominalBodies<IDual>(m)), slots);
   const SplitDual Mpi = splitDual(massMatrixLocal(m, qd, p.uncertainty->bodies<IDual>(m, VecX<IDual>(Z.tail(L.np)))), slots);
   const Centred ct = centredOffsets(box);
   VecX<Interval> qc = ct.C.head(L.n);
   if (L.drop_first) qc(0) = Interval(0.0);
+  if (L.drop_last) qc(L.n - 1) = Interval(0.0);
   const IMatrix Mbar_c = massMatrixLocal(m, qc, nominalBodies<Interval>(m));
   const IMatrix Mpi_c = massMatrixLocal(m, qc, p.uncertainty->bodies<Interval>(m, VecX<Interval>(ct.C.tail(L.np))));
   const IMatrix W = solvePreconditioned<Interval>(Mpi_c, Mbar_c);  // throws if M_pi(c) is not proved regular

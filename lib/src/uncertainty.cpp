@@ -3,6 +3,7 @@
 #include "cstab/errors.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace cstab {
 
@@ -94,6 +95,62 @@ bool UncertainModel::affineOver(const VecX<Interval>& pi_box) const {
   for (const LinkParams& l : links_)
     if (l.com >= 0 && !fixed3(l.com)) return false;
   return payload_ < 0 || fixed3(payload_ + 1);
+}
+
+bool UncertainModel::bodySymmetricAboutAxis(const RobotModel& m, int j) const {
+  if (j < 0 || j >= m.dof() || m.joints[j].kind != JointKind::Revolute) return false;
+  const Eigen::Vector3d& axis = m.joints[j].axis;
+  int a = -1;  // the coordinate axis, or -1
+  for (int r = 0; r < 3; ++r)
+    if (axis(r) != 0.0) a = a < 0 ? r : 3;
+  if (a < 0 || a > 2) return false;
+  const int b = (a + 1) % 3, c = (a + 2) % 3;
+  const VecX<Interval> pi = box();
+  auto exactZero = [](const Interval& x) { return x.lo() == 0.0 && x.hi() == 0.0; };
+  auto signedPermutation = [](const Eigen::Matrix3d& R) {
+    for (int r = 0; r < 3; ++r) {
+      int nonzero = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (R(r, k) == 0.0) continue;
+        if (std::fabs(R(r, k)) != 1.0) return false;
+        ++nonzero;
+      }
+      if (nonzero != 1) return false;
+    }
+    return true;
+  };
+  auto onAxis = [&](const LinkPart& part, const Vec3<Interval>& point) {  // a point of the link frame
+    const Vec3<Interval> w = detail::mul(detail::cast3<Interval>(part.R), point) + detail::cast3<Interval>(part.p);
+    return exactZero(w(b)) && exactZero(w(c));
+  };
+  auto symmetricInertia = [&](const Eigen::Matrix3d& I) {
+    return I(a, b) == 0.0 && I(a, c) == 0.0 && I(b, c) == 0.0 && I(b, a) == 0.0 && I(c, a) == 0.0 && I(c, b) == 0.0 &&
+           I(b, b) == I(c, c);
+  };
+  const RigidInertia& lumped = m.joints[j].body;  // the nominal body as M-bar uses it
+  if ((lumped.mass != 0.0 && (lumped.com(b) != 0.0 || lumped.com(c) != 0.0)) || !symmetricInertia(lumped.inertia))
+    return false;
+  for (const LinkPart& part : m.joints[j].parts) {
+    const LinkParams* lp = nullptr;
+    for (const LinkParams& l : links_)
+      if (l.link == part.link) lp = &l;
+    if (payload_ >= 0 && part.link == payload_link_ && hi_[payload_] > 0.0) {
+      if (!signedPermutation(part.R)) return false;
+      if (!onAxis(part, Vec3<Interval>(pi(payload_ + 1), pi(payload_ + 2), pi(payload_ + 3)))) return false;
+    }
+    const bool massive = part.nominal.mass != 0.0 || (lp && lp->mass >= 0 && (lo_[lp->mass] != 0.0 || hi_[lp->mass] != 0.0));
+    if (!massive && part.nominal.inertia.isZero(0.0)) continue;
+    if (lp && lp->inertia >= 0) return false;
+    if (!signedPermutation(part.R)) return false;
+    if (massive) {
+      Vec3<Interval> com = detail::cast3<Interval>(part.nominal.com);
+      if (lp && lp->com >= 0)
+        for (int k = 0; k < 3; ++k) com(k) = com(k) + pi(lp->com + k);
+      if (!onAxis(part, com)) return false;
+    }
+    if (!symmetricInertia(part.R * part.nominal.inertia * part.R.transpose())) return false;  // exact: a signed permutation
+  }
+  return true;
 }
 
 VecX<Interval> UncertainModel::box() const {

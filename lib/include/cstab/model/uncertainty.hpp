@@ -70,6 +70,18 @@ class UncertainModel {
   // The payload's mass index (its centre of mass follows at +1..+3), or -1. At zero payload mass
   // nothing depends on its centre of mass.
   int payloadMass() const { return payload_; }
+  // True when the body of joint j, with everything this set can change in it or add to it, is
+  // symmetric about the joint's axis for every pi in the box: then turning it about that axis
+  // changes neither its spatial inertia nor M_pi (nor M-bar, which is the same body at the
+  // nominal point), so alpha_M, alpha_M1 and alpha_M2 do not depend on theta_j when j is the
+  // last joint. A sufficient check, exact where it says yes: the axis is a coordinate axis of
+  // the body frame; every URDF link lumped into the body has a signed-permutation rotation into
+  // it, its centre of mass on the axis whatever its offset parameters (the two other
+  // coordinates exactly 0 in interval arithmetic) and a central inertia that is diagonal with
+  // equal entries across the axis (exact double comparisons); so has the payload's centre of
+  // mass. An explicit inertia parameter on the body fails it. Also valid for a default-
+  // constructed (empty) set: the nominal body.
+  bool bodySymmetricAboutAxis(const RobotModel& m, int j) const;
   //! True when parameter i is a joint's friction coefficient (it enters C only, linearly).
   bool isFriction(int i) const {
     for (const Friction& f : friction_)
