@@ -1550,12 +1550,19 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       const Eigen::Index n = Gbox.rows();
       lam = n == 1 ? Gbox(0, 0).hi() : symmetricEigenvalueBounds(Gbox).max_upper;
       if (split_dim) {  // the variable whose uncertainty smears G the most (width x |dG/dz_i|)
+        // alpha_M2 bounds the smallest eigenvalue of M_pi, whose entries span decades (a 6-joint
+        // arm: 3 kg m^2 at the shoulder, 1e-3 at the wrist): what matters there is the smear
+        // relative to the diagonal, |dG_ab/dz_i| / sqrt(|G_aa G_bb|), or the shoulder's angles,
+        // which smear the large entries most, would always be split first
+        Eigen::VectorXd scale = Eigen::VectorXd::Ones(n);
+        if (k == QuantityKind::AlphaM2)
+          for (Eigen::Index a = 0; a < n; ++a) scale(a) = 1.0 / std::sqrt(std::max(Gbox(a, a).mig(), 1e-300));
         double smax = -1.0;
         for (int i = 0; i < N; ++i) {
           if (box(i).lo() == box(i).hi()) continue;  // a fixed variable
           double g = 0.0;
           for (Eigen::Index a = 0; a < n; ++a)
-            for (Eigen::Index b = 0; b < n; ++b) g = std::max(g, D[i](a, b).mag());
+            for (Eigen::Index b = 0; b < n; ++b) g = std::max(g, D[i](a, b).mag() * scale(a) * scale(b));
           const double sm = g * box(i).width();
           if (sm > smax) {
             smax = sm;
