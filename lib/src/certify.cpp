@@ -334,8 +334,8 @@ namespace {
 // makes every rotation carry the uncertainty of all joints before it and every lever arm the
 // distance from the base, while in body j's frame column j only involves the joints between i
 // and n, with short lever arms. This is what makes the enclosures of M tight enough for the
-// 3- to 7-joint arms. Bodies k >= j are reached by the forward recursion from body j; joints
-// i < j by the relative transform body i -> body j, inverted.
+// 3- to 7-joint arms. The composite of bodies k >= j is carried inwards joint by joint; joints
+// i < j are reached by the relative transform body i -> body j, inverted.
 template <class S> struct RelFrame {
   Mat3<S> R;
   Vec3<S> p;
@@ -360,17 +360,21 @@ MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector
   for (int k = 1; k < n; ++k) step[k] = jointStep<S>(m.joints[k], q(k));
   const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
   const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+  // composite inertia of bodies j..n-1 in body j's frame, from the last body inwards: one
+  // transform per joint (transformParams of the composite through step[j + 1]). The direct form,
+  // every body k moved to frame j through the product of the steps between, costs n^2 / 2
+  // transforms and is wider: measured 7 % on the PUMA's and the Panda's entries and derivatives.
+  std::vector<BodyParams<S>> comp(n);
+  comp[n - 1] = bodies[n - 1];
+  for (int j = n - 2; j >= 0; --j) comp[j] = addParams(bodies[j], transformParams(comp[j + 1], step[j + 1].R, step[j + 1].p));
   MatX<S> M(n, n);
   for (int j = 0; j < n; ++j) {
-    // composite inertia of bodies j..n-1 in body j's frame
-    Mat3<S> R = I3;
-    Vec3<S> p = zero;
-    Mat6<S> Ic = spatialInertia(bodies[j], R, p);
-    for (int k = j + 1; k < n; ++k) {
-      p = p + detail::mul(R, step[k].p);
-      R = detail::mul(R, step[k].R);
-      Ic = Ic + spatialInertia(bodies[k], R, p);
-    }
+    const Mat3<S> H = detail::skew(comp[j].h);  // [[I_O, [h]x], [[h]x^T, m 1]], already in body j's frame
+    Mat6<S> Ic;
+    Ic.template topLeftCorner<3, 3>() = comp[j].I_O;
+    Ic.template topRightCorner<3, 3>() = H;
+    Ic.template bottomLeftCorner<3, 3>() = Mat3<S>(H.transpose());
+    Ic.template bottomRightCorner<3, 3>() = I3 * comp[j].m;
     // motion subspaces of joints i <= j in body j's frame
     auto subspace = [&](int i, const Vec3<S>& z, const Vec3<S>& o) {
       Vec6<S> sv;
