@@ -31,8 +31,9 @@ int main(int argc, char** argv) {
     for (const QuantityKind& k : kinds)
       if (quantityKey(k) == key) kp = &k;
     if (!kp) {
-      std::fprintf(stderr, "%s: unknown quantity '%s'; expected one of alpha_M, alpha_JI, alpha_J, beta_Kin, alpha_M1, alpha_M2, alpha_dC\n",
-                   argv[0], key.c_str());
+      std::string keys;
+      for (const QuantityKind& k : kinds) keys += (keys.empty() ? "" : ", ") + quantityKey(k);
+      std::fprintf(stderr, "%s: unknown quantity '%s'; expected one of %s\n", argv[0], key.c_str(), keys.c_str());
       return 2;
     }
     const QuantityKind k = *kp;

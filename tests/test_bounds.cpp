@@ -40,6 +40,11 @@ std::string writeProblem(const std::string& name, const std::string& urdf, const
   f << "robot: {urdf: " << std::filesystem::current_path().string() << "/data/robots/" << urdf << ", " << rest;
   return path;
 }
+// lambda_min(M_pi(q)) in floating point (the base-frame CRBA, checked against KDL).
+double lambdaMinOf(const Setup& s, const Eigen::VectorXd& q, const Eigen::VectorXd& pi) {
+  const Eigen::MatrixXd M = massMatrix(s.m, forwardKinematics<double>(s.m, q), s.u.bodies<double>(s.m, pi));
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff();
+}
 // `count` random configurations of W (rejection sampling in the joint limits).
 std::vector<Eigen::VectorXd> sampleW(const Workspace& w, long count, unsigned seed) {
   std::mt19937 rng(seed);
@@ -476,23 +481,18 @@ TEST_CASE("the parameters enter M affinely: lambda_min(M_pi) is least at a verte
   CHECK(s.u.affineOver(P));
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  auto lambdaMin = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& pi) {
-    const auto F = forwardKinematics<double>(s.m, q);
-    const Eigen::MatrixXd M = massMatrix(s.m, F, s.u.bodies<double>(s.m, pi));
-    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff();
-  };
   const std::vector<Eigen::VectorXd> thetas = sampleW(s.w, 200, 9);
   for (const Eigen::VectorXd& q : thetas) {
     double vmin = std::numeric_limits<double>::infinity();
     for (unsigned mask = 0; mask < (1u << P.size()); ++mask) {
       Eigen::VectorXd pi(P.size());
       for (int i = 0; i < P.size(); ++i) pi(i) = (mask >> i) & 1u ? P(i).hi() : P(i).lo();
-      vmin = std::min(vmin, lambdaMin(q, pi));
+      vmin = std::min(vmin, lambdaMinOf(s, q, pi));
     }
     for (int t = 0; t < 20; ++t) {
       Eigen::VectorXd pi(P.size());
       for (int i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
-      CHECK(lambdaMin(q, pi) >= vmin - 1e-12);
+      CHECK(lambdaMinOf(s, q, pi) >= vmin - 1e-12);
     }
   }
   const Setup c(writeProblem("cstab-test-elbow3-com.yaml", "elbow3.urdf",
@@ -518,18 +518,13 @@ TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest m
     const VecX<Interval> P = s->u.box();
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
-    auto lambdaMin = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& pi) {
-      const auto F = forwardKinematics<double>(s->m, q);
-      const Eigen::MatrixXd M = massMatrix(s->m, F, s->u.bodies<double>(s->m, pi));
-      return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff();
-    };
     long lighter = 0;
     for (const Eigen::VectorXd& q : sampleW(s->w, 300, 19)) {
       Eigen::VectorXd pi(P.size());
       for (int i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
       Eigen::VectorXd light = pi;
       for (int i : s->u.growingMasses()) light(i) = P(i).lo() + (pi(i) - P(i).lo()) * u01(rng);  // any smaller mass
-      const double a = lambdaMin(q, pi), b = lambdaMin(q, light);
+      const double a = lambdaMinOf(*s, q, pi), b = lambdaMinOf(*s, q, light);
       CHECK(a >= b * (1.0 - 1e-12));
       lighter += b < a * (1.0 - 1e-9);
     }

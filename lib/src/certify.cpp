@@ -1397,7 +1397,9 @@ double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayou
   if (k == QuantityKind::AlphaDC) return upperDcInner(p, L, box, enough, split_dim, hint);
   if (k == QuantityKind::AlphaM2 && L.np) {
     const VecX<Interval> light = lightestMasses(p, L, box);
-    if (hint) *hint = centre(light);  // where the box's worst case may lie: a witness candidate
+    bool moved = false;  // a hint costs the caller an evaluation: only where it differs from the box
+    for (int i = L.n + L.nv; i < L.size(); ++i) moved = moved || !(light(i) == box(i));
+    if (hint && moved) *hint = centre(light);  // where the box's worst case may lie: a witness candidate
     return upperUnshrunkAt(p, k, L, light, second_order, split_dim, enough);
   }
   return upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough);
