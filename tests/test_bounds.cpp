@@ -735,6 +735,46 @@ TEST_CASE("the certifier's M (local frames) and M1 agree with the KDL-checked mo
   }
 }
 
+TEST_CASE("the certifier's J^T J (a body frame) agrees with the KDL-checked base-frame Jacobian", "[bounds][model]") {
+  // alpha_J and alpha_JI take J^T J with J's rows in a middle body's frame where the task rows
+  // allow it (each block [v; w] whole or absent); the model library's geometricJacobian
+  // (checked against KDL in test_model) works in the base frame. G and its derivatives must
+  // agree with it, and so must the quantities.
+  for (const char* path : {"data/problems/planar2r.yaml", "data/problems/elbow3.yaml", "data/problems/puma560.yaml",
+                           "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    std::mt19937 rng(5);
+    const VecX<Interval> D = domainBox(s.bp, QuantityKind::AlphaJ);
+    for (int t = 0; t < 50; ++t) {
+      Eigen::VectorXd q(D.size());
+      for (int i = 0; i < D.size(); ++i) q(i) = std::uniform_real_distribution<double>(D(i).lo(), D(i).hi())(rng);
+      const Eigen::MatrixXd J = taskJacobian(s.m, forwardKinematics<double>(s.m, q));
+      const Eigen::MatrixXd JtJ = J.transpose() * J;
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+      INFO(path << " at " << q.transpose());
+      CHECK(quantityAt(s.bp, QuantityKind::AlphaJ, q) == Approx(svd.singularValues()(0)).epsilon(1e-10));
+      CHECK(quantityAt(s.bp, QuantityKind::AlphaJI, q) ==
+            Approx(1.0 / svd.singularValues()(svd.singularValues().size() - 1)).epsilon(1e-7));
+      Eigen::MatrixXd G;
+      std::vector<Eigen::MatrixXd> dG;
+      REQUIRE(gMatrixAndDerivatives(s.bp, QuantityKind::AlphaJ, q, G, dG));
+      CHECK((G - JtJ).norm() <= 1e-12 * JtJ.norm());
+      const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaJ);
+      for (int i = 0; i < L.n; ++i) {  // central differences of the base-frame J^T J
+        if ((L.drop_first && i == 0) || (L.drop_last && i == L.n - 1)) continue;
+        const double h = 1e-6;
+        Eigen::VectorXd a = q, b = q;
+        a(i) += h;
+        b(i) -= h;
+        const Eigen::MatrixXd Ja = taskJacobian(s.m, forwardKinematics<double>(s.m, a));
+        const Eigen::MatrixXd Jb = taskJacobian(s.m, forwardKinematics<double>(s.m, b));
+        const Eigen::MatrixXd fd = (Ja.transpose() * Ja - Jb.transpose() * Jb) / (2.0 * h);
+        CHECK((dG[i] - fd).norm() <= 1e-6 * (1.0 + fd.norm()));
+      }
+    }
+  }
+}
+
 TEST_CASE("theta_1 slices keep every configuration of W and an inside slice is inside", "[bounds][domain]") {
   // classifyOverFirst replaces splitting theta_1 in the heap for quantities that do not depend
   // on it: the slices it drops must hold no configuration of W, and a box it calls inside must

@@ -415,6 +415,67 @@ MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector
   return M;
 }
 
+// The task Jacobian with both row blocks [v; w] expressed in the frame of body k instead of the
+// base frame: a rotation R of both blocks, so J^T J is the same matrix in exact arithmetic
+// whenever the task rows take each block whole or not at all (localJacobianFrame). As for M,
+// the base frame makes every axis carry the uncertainty of all joints before it; in body k's
+// frame the axes of joints i > k carry joints k+1..i and those of joints i < k joints i+1..k.
+// Which k is best was measured (bench: the PUMA's and the Panda's boxes of half-width 0.05, the
+// excess of alpha_J's enclosure over the centre's value 0.014 and 0.023 in body 2's frame,
+// 0.048 and 0.060 in the base frame, worse in the frames nearer the tip): the middle of the
+// chain, rounded towards the base.
+int localJacobianFrame(const RobotModel& m) {
+  bool whole[2] = {true, true};
+  for (int block = 0; block < 2; ++block) {
+    int count = 0;
+    for (int row : m.task_rows) count += row / 3 == block;
+    whole[block] = count == 0 || count == 3;
+  }
+  if (!whole[0] || !whole[1] || m.dof() < 2) return -1;  // a rotation would mix selected and dropped rows
+  return m.dof() < 4 ? m.dof() / 2 : (m.dof() - 1) / 2;
+}
+template <class S> MatX<S> taskJacobianLocal(const RobotModel& m, const VecX<S>& q, int k) {
+  const int n = m.dof();
+  std::vector<RelFrame<S>> step(n);  // step[j]: body j in body j-1's coordinates (j >= 1)
+  for (int j = 1; j < n; ++j) step[j] = jointStep<S>(m.joints[j], q(j));
+  const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
+  const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+  std::vector<Vec3<S>> z(n), o(n);  // joint axes and origins in body k's frame
+  z[k] = detail::cast3<S>(m.joints[k].axis);
+  o[k] = zero;
+  Mat3<S> R = I3;  // body j in body k's coordinates, j > k
+  Vec3<S> p = zero;
+  for (int j = k + 1; j < n; ++j) {
+    p = p + detail::mul(R, step[j].p);
+    R = detail::mul(R, step[j].R);
+    z[j] = detail::mul(R, detail::cast3<S>(m.joints[j].axis));
+    o[j] = p;
+  }
+  const Vec3<S> tip = p + detail::mul(R, detail::cast3<S>(m.p_tip));
+  Mat3<S> Rb = I3;  // body k in body i's coordinates, i < k
+  Vec3<S> pb = zero;
+  for (int i = k - 1; i >= 0; --i) {
+    pb = step[i + 1].p + detail::mul(step[i + 1].R, pb);
+    Rb = detail::mul(step[i + 1].R, Rb);
+    const Mat3<S> RbT = Rb.transpose();
+    z[i] = detail::mul(RbT, detail::cast3<S>(m.joints[i].axis));
+    o[i] = -detail::mul(RbT, pb);
+  }
+  MatX<S> Jt(static_cast<Eigen::Index>(m.task_rows.size()), n);
+  for (int i = 0; i < n; ++i) {
+    Vec3<S> v = z[i], w = zero;  // prismatic: [axis; 0]
+    if (m.joints[i].kind == JointKind::Revolute) {
+      v = detail::cross(z[i], Vec3<S>(tip - o[i]));
+      w = z[i];
+    }
+    for (size_t r = 0; r < m.task_rows.size(); ++r) {
+      const int row = m.task_rows[r];
+      Jt(static_cast<Eigen::Index>(r), i) = row < 3 ? v(row) : w(row - 3);
+    }
+  }
+  return Jt;
+}
+
 // A^-1 B = (Y A)^-1 (Y B) with Y the floating-point inverse of A's midpoint (exact for any
 // non-singular Y): interval Gaussian elimination on Y A, which is close to the identity, does
 // not blow up the way it does on a wide A with a small eigenvalue.
@@ -491,7 +552,10 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     const MatX<S> v = d;
     return as_vector ? v : gram(v);
   }
-  const bool needs_frames = !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2);
+  const bool jacobian = k == QuantityKind::AlphaJ || k == QuantityKind::AlphaJI;
+  const int jframe = jacobian ? localJacobianFrame(m) : -1;  // J^T J in a body frame where that is exact
+  const bool needs_frames =
+      !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) && jframe < 0;
   ChainFrames<S> F;
   if (needs_frames) F = forwardKinematics<S>(m, q);
   auto actualBodies = [&]() {
@@ -501,8 +565,8 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
   switch (k) {
     case QuantityKind::AlphaM: return massMatrixLocal(m, q, nominalBodies<S>(m));
     case QuantityKind::AlphaM2: return MatX<S>(-massMatrixLocal(m, q, actualBodies()));
-    case QuantityKind::AlphaJ: return gram(taskJacobian(m, F));
-    case QuantityKind::AlphaJI: return MatX<S>(-gram(taskJacobian(m, F)));
+    case QuantityKind::AlphaJ: return gram(jframe >= 0 ? taskJacobianLocal(m, q, jframe) : taskJacobian(m, F));
+    case QuantityKind::AlphaJI: return MatX<S>(-gram(jframe >= 0 ? taskJacobianLocal(m, q, jframe) : taskJacobian(m, F)));
     case QuantityKind::BetaKin: {
       const std::vector<int> rows = translationalRows(m);
       MatX<S> v(static_cast<Eigen::Index>(rows.size()), 1);
