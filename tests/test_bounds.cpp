@@ -189,9 +189,10 @@ bool enclosuresHold(const BoundsProblem& bp, QuantityKind k, unsigned seed, doub
           else if (r < 0.4) z(i) = b(i).hi();
           else if (r < 0.6 && b(i).contains(0.0)) z(i) = 0.0;
         }
-      // with inner speeds or W's multipliers an enclosure holds over the box's part in W x V x Pi
+      // with inner speeds, W's multipliers or W's bound on ||x|| an enclosure holds over the
+      // box's part in W x V x Pi
       const bool in = inDomain(bp, k, z);
-      if (!in && (L.inner_speeds || L.w_multipliers)) continue;
+      if (!in && L.inDomainOnly()) continue;
       if (checked && in) ++*checked;
       const double v = quantityAt(bp, k, z);
       if (std::isfinite(v) && v > up) return false;
@@ -735,7 +736,7 @@ TEST_CASE("the certifier's M (local frames) and M1 agree with the KDL-checked mo
   }
 }
 
-TEST_CASE("the certifier's J^T J (a body frame) agrees with the KDL-checked base-frame Jacobian", "[bounds][model]") {
+TEST_CASE("the certifier's J^T J and tip position (a body frame) agree with the KDL-checked base-frame kinematics", "[bounds][model]") {
   // alpha_J and alpha_JI take J^T J with J's rows in a middle body's frame where the task rows
   // allow it (each block [v; w] whole or absent); the model library's geometricJacobian
   // (checked against KDL in test_model) works in the base frame. G and its derivatives must
@@ -753,6 +754,11 @@ TEST_CASE("the certifier's J^T J (a body frame) agrees with the KDL-checked base
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
       INFO(path << " at " << q.transpose());
       CHECK(quantityAt(s.bp, QuantityKind::AlphaJ, q) == Approx(svd.singularValues()(0)).epsilon(1e-10));
+      const auto F = forwardKinematics<double>(s.m, q);  // beta_Kin: the tip's position, in a body frame too
+      double x2 = 0.0;
+      for (int row : s.m.task_rows)
+        if (row < 3) x2 += F.p_tip(row) * F.p_tip(row);
+      CHECK(quantityAt(s.bp, QuantityKind::BetaKin, q) == Approx(std::sqrt(x2)).epsilon(1e-12));
       CHECK(quantityAt(s.bp, QuantityKind::AlphaJI, q) ==
             Approx(1.0 / svd.singularValues()(svd.singularValues().size() - 1)).epsilon(1e-7));
       Eigen::MatrixXd G;
@@ -773,6 +779,29 @@ TEST_CASE("the certifier's J^T J (a body frame) agrees with the KDL-checked base
       }
     }
   }
+}
+
+TEST_CASE("beta_Kin's bound from W alone: the polygon's farthest vertex and the height range", "[bounds][soundness]") {
+  // Every configuration of W has its task position in the polygon (and height range), so
+  // ||x||^2 is at most the largest vertex norm plus the larger height squared: the enclosures
+  // take that bound. It must hold on dense samples of W, be attained on the bundled problems
+  // (their farthest corner is reachable: the brackets close in one box), and be absent where
+  // W leaves a translational row free.
+  for (const char* path : {"data/problems/planar2r.yaml", "data/problems/elbow3.yaml", "data/problems/puma560.yaml",
+                           "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::BetaKin);
+    INFO(path);
+    REQUIRE(std::isfinite(L.x_norm2_over_w));
+    double vmax = 0.0;
+    for (const Eigen::VectorXd& q : sampleW(s.w, 20000, 41)) vmax = std::max(vmax, quantityAt(s.bp, QuantityKind::BetaKin, q));
+    CHECK(vmax * vmax <= L.x_norm2_over_w);
+    CHECK(vmax * vmax >= 0.9 * L.x_norm2_over_w);  // and not a loose bound
+  }
+  const Setup free(writeProblem("cstab-test-elbow3-noheight.yaml", "elbow3.urdf",
+                                "base: base_link, tip: tool, task_space: [x, y, z]}\n"
+                                "workspace: {polygon: [[0.30, -0.15], [0.50, -0.15], [0.50, 0.15], [0.30, 0.15]]}\n"));
+  CHECK_FALSE(std::isfinite(layoutOf(free.bp, QuantityKind::BetaKin).x_norm2_over_w));  // z is free in W
 }
 
 TEST_CASE("theta_1 slices keep every configuration of W and an inside slice is inside", "[bounds][domain]") {

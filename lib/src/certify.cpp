@@ -476,6 +476,34 @@ template <class S> MatX<S> taskJacobianLocal(const RobotModel& m, const VecX<S>&
   return Jt;
 }
 
+// The tip's position relative to the base origin, in body k's frame: a rotation of the base-frame
+// position, so its norm (beta_Kin, when the task takes x, y and z) is the same in exact
+// arithmetic, with the axes carrying fewer joints' uncertainty (as taskJacobianLocal).
+template <class S> VecX<S> tipPositionLocal(const RobotModel& m, const VecX<S>& q, int k) {
+  const int n = m.dof();
+  const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
+  const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+  Mat3<S> R = I3;  // body j in body k's coordinates, j > k
+  Vec3<S> p = zero;
+  for (int j = k + 1; j < n; ++j) {
+    const RelFrame<S> st = jointStep<S>(m.joints[j], q(j));
+    p = p + detail::mul(R, st.p);
+    R = detail::mul(R, st.R);
+  }
+  const Vec3<S> tip = p + detail::mul(R, detail::cast3<S>(m.p_tip));
+  Mat3<S> Rb = I3;  // body k in the base's coordinates
+  Vec3<S> pb = zero;
+  for (int i = k; i >= 0; --i) {
+    const RelFrame<S> st = jointStep<S>(m.joints[i], q(i));
+    pb = st.p + detail::mul(st.R, pb);
+    Rb = detail::mul(st.R, Rb);
+  }
+  const Vec3<S> base = -detail::mul(Mat3<S>(Rb.transpose()), pb);  // the base origin in body k's frame
+  VecX<S> v(3);
+  for (int r = 0; r < 3; ++r) v(r) = tip(r) - base(r);
+  return v;
+}
+
 // A^-1 B = (Y A)^-1 (Y B) with Y the floating-point inverse of A's midpoint (exact for any
 // non-singular Y): interval Gaussian elimination on Y A, which is close to the identity, does
 // not blow up the way it does on a wide A with a small eigenvalue.
@@ -554,8 +582,9 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
   }
   const bool jacobian = k == QuantityKind::AlphaJ || k == QuantityKind::AlphaJI;
   const int jframe = jacobian ? localJacobianFrame(m) : -1;  // J^T J in a body frame where that is exact
+  const bool local_tip = k == QuantityKind::BetaKin && translationalRows(m).size() == 3 && m.dof() >= 2;
   const bool needs_frames =
-      !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) && jframe < 0;
+      !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) && jframe < 0 && !local_tip;
   ChainFrames<S> F;
   if (needs_frames) F = forwardKinematics<S>(m, q);
   auto actualBodies = [&]() {
@@ -569,6 +598,10 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     case QuantityKind::AlphaJI: return MatX<S>(-gram(jframe >= 0 ? taskJacobianLocal(m, q, jframe) : taskJacobian(m, F)));
     case QuantityKind::BetaKin: {
       const std::vector<int> rows = translationalRows(m);
+      if (rows.size() == 3 && m.dof() >= 2) {  // ||x|| whole: any frame gives it
+        const MatX<S> v = tipPositionLocal(m, q, m.dof() < 4 ? m.dof() / 2 : (m.dof() - 1) / 2);
+        return as_vector ? v : gram(v);
+      }
       MatX<S> v(static_cast<Eigen::Index>(rows.size()), 1);
       for (size_t r = 0; r < rows.size(); ++r) v(static_cast<Eigen::Index>(r), 0) = F.p_tip(rows[r]);
       return as_vector ? v : gram(v);
@@ -890,6 +923,33 @@ std::string quantityKey(QuantityKind k) {
   return "?";
 }
 
+namespace {
+// sup over W of ||x||^2 (x: the translational task rows) bounded from W's definition alone: the
+// polygon bounds its plane's rows (a convex function of them is largest at a vertex) and the
+// height range the height row. +inf when a translational row is bounded by neither.
+double xNorm2OverW(const Workspace& w) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!w.hasPolygon()) return inf;
+  bool in_u = false, in_v = false, in_h = false;
+  for (int row : translationalRows(w.robot())) {
+    if (row == w.planeRowU()) in_u = true;
+    else if (row == w.planeRowV()) in_v = true;
+    else if (w.hasHeight() && row == w.heightRow()) in_h = true;
+    else return inf;
+  }
+  Interval plane(0.0);
+  for (const Eigen::Vector2d& c : w.polygon()) {
+    Interval s(0.0);
+    if (in_u) s += sqr(Interval(c(0)));
+    if (in_v) s += sqr(Interval(c(1)));
+    plane = hull(plane, s);
+  }
+  Interval total = plane;
+  if (in_h) total += hull(sqr(Interval(w.heightLo())), sqr(Interval(w.heightHi())));
+  return total.hi();
+}
+}  // namespace
+
 VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   VariableLayout L;
   L.n = p.robot().dof();
@@ -899,6 +959,7 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   L.inner_speeds = k == QuantityKind::AlphaDC && L.nv > 0;
   L.drop_first = firstJointInvariant(p.robot(), k);
   L.drop_last = lastJointInvariant(p, k);
+  if (k == QuantityKind::BetaKin) L.x_norm2_over_w = xNorm2OverW(*p.workspace);
   if (L.drop_first && k == QuantityKind::AlphaDC) {  // (tried on alpha_M1's matrices: no gain)
     L.w_constraints = invariantConstraints(p, L);
     L.w_multipliers = L.w_constraints.radial || L.w_constraints.height;
@@ -1678,6 +1739,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
     }
   }
   if (std::isnan(lam)) lam = kInf;
+  if (k == QuantityKind::BetaKin) lam = std::min(lam, L.x_norm2_over_w);  // over the box's part in W
   return phiUpper(phiOf(k), lam);
 }
 }  // namespace
@@ -1807,7 +1869,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     double vc = std::numeric_limits<double>::quiet_NaN();
     bool c_in = false;  //!< c lies in the domain
   };
-  auto evaluate = [&](VecX<Interval> b, int depth, double prune_below, std::vector<Interval> slices) {
+  auto evaluate = [&](VecX<Interval> b, int depth, double prune_below, std::vector<Interval> slices,
+                      const Eigen::VectorXd& known) {  // known: the witness whose value is prune_below
     Evaluated e;
     if (!contractSpeeds(p, L, b)) return e;  // the box misses the speed ball
     std::vector<double> theta1;
@@ -1860,11 +1923,23 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     }
     // self-check: an enclosure of the box must hold the value at its centre (or at the point
     // evaluated instead), in or out of W; where the enclosures use W's constraints
-    // (VariableLayout::w_multipliers) only when that point lies in the domain. A sound enclosure never fails this; a broken one
+    // (VariableLayout::inDomainOnly) only when that point lies in the domain. A sound enclosure never fails this; a broken one
     // (a bug, or the test-only shrink) does.
-    if ((c_in || !L.w_multipliers) && std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
+    if ((c_in || !L.inDomainOnly()) && std::isfinite(e.vc) && e.vc > u * (1.0 + 1e-9) + 1e-300)
       throw NumericalError("the enclosure of " + res.key + " over a box is below the value at its centre (" +
                            std::to_string(u) + " < " + std::to_string(e.vc) + "): the certificate would be wrong");
+    // and the value at the witness, where the box holds it (a point of the domain, so this holds
+    // for every layout; the coordinates the quantity does not depend on are not compared). This
+    // catches a broken enclosure of a box whose centre lies outside W, where the check above is
+    // skipped for enclosures that hold only inside the domain.
+    if (known.size() && std::isfinite(prune_below) && u < prune_below * (1.0 - 1e-9) - 1e-300) {
+      bool holds = true;
+      for (int i = 0; i < b.size() && holds; ++i)
+        if (relevant[i] || i >= L.n) holds = b(i).contains(known(i));
+      if (holds)
+        throw NumericalError("the enclosure of " + res.key + " over a box is below the value at the witness inside it (" +
+                             std::to_string(u) + " < " + std::to_string(prune_below) + "): the certificate would be wrong");
+    }
     if (std::isfinite(u) && u <= attained) return e;  // cannot beat a witness
     double size = 0.0;
     for (int i = 0; i < b.size(); ++i) size += b(i).width() / std::max(D0(i).width(), 1e-300);
@@ -1883,7 +1958,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     if (e.keep && !(std::isfinite(e.box.upper) && e.box.upper <= best)) heap.push(std::move(e.box));
   };
   auto push = [&](const VecX<Interval>& b, int depth) {
-    Evaluated e = evaluate(b, depth, best, {});
+    Evaluated e = evaluate(b, depth, best, {}, witness);
     apply(e);
   };
   for (const Eigen::VectorXd& s : p.workspace->seeds(8)) {  // throws when W is empty
@@ -2041,12 +2116,13 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
       const auto slot = inflight.insert(top.upper);
       ++busy;
       const double prune_below = best;
+      const Eigen::VectorXd known = witness;  // its point, copied with the lock held
       lk.unlock();
       Evaluated ea, eb;
       std::exception_ptr err;
       try {
-        ea = evaluate(a, top.depth + 1, prune_below, top.slices);
-        eb = evaluate(b, top.depth + 1, prune_below, top.slices);
+        ea = evaluate(a, top.depth + 1, prune_below, top.slices, known);
+        eb = evaluate(b, top.depth + 1, prune_below, top.slices, known);
       } catch (...) {
         err = std::current_exception();
       }

@@ -84,6 +84,12 @@ struct VariableLayout {
   // and so hold only over the part of a box in W x V x Pi (alpha_dC, where they exist).
   bool w_multipliers = false;
   InvariantConstraints w_constraints;  //!< those constraints (computed once, where w_multipliers)
+  // beta_Kin: an upper bound of ||x||^2 over W from the workspace alone (the polygon's farthest
+  // vertex and the height range's larger end, rounded upwards), +inf where W does not bound
+  // every translational task row. The enclosures take the smaller of it and their own bound.
+  double x_norm2_over_w = std::numeric_limits<double>::infinity();
+  // The enclosures hold only over the part of a box in W x V x Pi, not over all of it.
+  bool inDomainOnly() const { return inner_speeds || w_multipliers || x_norm2_over_w < std::numeric_limits<double>::infinity(); }
   int size() const { return n + nv + np; }
 };
 VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k);
@@ -108,8 +114,8 @@ bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 // The initial box of z: joint limits, [-s, s]^n for the speeds, the uncertainty box.
 VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k);
 // Rigorous upper bound of the quantity over the points of a box of z that lie in W x V x Pi.
-// Where the layout has neither inner_speeds nor w_multipliers it holds over the whole box;
-// otherwise points of the box outside V or W may exceed it.
+// Unless the layout says VariableLayout::inDomainOnly it holds over the whole box; otherwise
+// points of the box outside V or W may exceed it.
 // With split_dim, also suggests the variable to bisect (largest width x |dG/dz_i|; -1 if none,
 // -2 for the widest side with the parameters included). A caller that will drop the box when the
 // bound is at most `enough` lets the enclosure stop at the first of its bounds that is.
