@@ -420,10 +420,10 @@ MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector
 // whenever the task rows take each block whole or not at all (localJacobianFrame). As for M,
 // the base frame makes every axis carry the uncertainty of all joints before it; in body k's
 // frame the axes of joints i > k carry joints k+1..i and those of joints i < k joints i+1..k.
-// Which k is best was measured (bench: the PUMA's and the Panda's boxes of half-width 0.05, the
-// excess of alpha_J's enclosure over the centre's value 0.014 and 0.023 in body 2's frame,
-// 0.048 and 0.060 in the base frame, worse in the frames nearer the tip): the middle of the
-// chain, rounded towards the base.
+// Which k is best was measured with a development probe (not in the repo) on the PUMA's and
+// the Panda's boxes of half-width 0.05: the excess of alpha_J's enclosure over the centre's
+// value was 0.014 and 0.023 in body 2's frame, 0.048 and 0.060 in the base frame, and worse in
+// the frames nearer the tip. So: the middle of the chain, rounded towards the base.
 int localJacobianFrame(const RobotModel& m) {
   bool whole[2] = {true, true};
   for (int block = 0; block < 2; ++block) {
