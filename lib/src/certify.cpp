@@ -424,6 +424,7 @@ MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector
 // the Panda's boxes of half-width 0.05: the excess of alpha_J's enclosure over the centre's
 // value was 0.014 and 0.023 in body 2's frame, 0.048 and 0.060 in the base frame, and worse in
 // the frames nearer the tip. So: the middle of the chain, rounded towards the base.
+int middleBody(const RobotModel& m) { return m.dof() < 4 ? m.dof() / 2 : (m.dof() - 1) / 2; }
 int localJacobianFrame(const RobotModel& m) {
   bool whole[2] = {true, true};
   for (int block = 0; block < 2; ++block) {
@@ -432,7 +433,7 @@ int localJacobianFrame(const RobotModel& m) {
     whole[block] = count == 0 || count == 3;
   }
   if (!whole[0] || !whole[1] || m.dof() < 2) return -1;  // a rotation would mix selected and dropped rows
-  return m.dof() < 4 ? m.dof() / 2 : (m.dof() - 1) / 2;
+  return middleBody(m);
 }
 template <class S> MatX<S> taskJacobianLocal(const RobotModel& m, const VecX<S>& q, int k) {
   const int n = m.dof();
@@ -540,11 +541,18 @@ template <class S> std::vector<BodyParams<S>> differenceBodies(const BoundsProbl
 // C-bar(theta, theta_dot) - C_pi(theta, theta_dot) without friction, with or without gravity's
 // part: Coriolis, centrifugal and gravity torques of the difference bodies (the positions taken
 // from the joint nearest the centres of mass: shiftToMassCentreJoint)
+// Holds the angles the quantity does not depend on (VariableLayout::drop_first, drop_last) at 0:
+// exact, see firstJointInvariant and lastJointInvariant.
+template <class S> void zeroInvariantAngles(const VariableLayout& L, VecX<S>& q) {
+  if (L.drop_first) q(0) = S(0.0);
+  if (L.drop_last) q(L.n - 1) = S(0.0);
+}
+
 template <class S>
 VecX<S> deltaBias(const BoundsProblem& p, const VariableLayout& L, VecX<S> q, const VecX<S>& qd, const VecX<S>& pi,
                   bool with_gravity) {
   const RobotModel& m = p.robot();
-  if (L.drop_first) q(0) = S(0.0);  // exact: see firstJointInvariant
+  zeroInvariantAngles(L, q);
   ChainFrames<S> F = forwardKinematics<S>(m, q);
   shiftToMassCentreJoint(m, F);  // exact in real arithmetic: C does not depend on the origin
   return biasForces(m, F, qd, with_gravity ? m.gravity : Eigen::Vector3d(Eigen::Vector3d::Zero()), differenceBodies<S>(p, pi));
@@ -570,8 +578,7 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
                 bool as_vector) {
   const RobotModel& m = p.robot();
   VecX<S> q = z.head(L.n);
-  if (L.drop_first) q(0) = S(0.0);  // exact: the quantity does not depend on theta_1
-  if (L.drop_last) q(L.n - 1) = S(0.0);  // nor, here, on theta_n
+  zeroInvariantAngles(L, q);
   if (k == QuantityKind::AlphaDC) {  // C-bar(theta, theta_dot) - C_pi(theta, theta_dot),  (9)
     const VecX<S> qd = z.segment(L.n, L.nv);
     const VecX<S> pi = z.tail(L.np);
@@ -598,8 +605,8 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     case QuantityKind::AlphaJI: return MatX<S>(-gram(jframe >= 0 ? taskJacobianLocal(m, q, jframe) : taskJacobian(m, F)));
     case QuantityKind::BetaKin: {
       const std::vector<int> rows = translationalRows(m);
-      if (rows.size() == 3 && m.dof() >= 2) {  // ||x|| whole: any frame gives it
-        const MatX<S> v = tipPositionLocal(m, q, m.dof() < 4 ? m.dof() / 2 : (m.dof() - 1) / 2);
+      if (local_tip) {  // ||x|| whole: any frame gives it
+        const MatX<S> v = tipPositionLocal(m, q, middleBody(m));
         return as_vector ? v : gram(v);
       }
       MatX<S> v(static_cast<Eigen::Index>(rows.size()), 1);
@@ -1555,8 +1562,7 @@ double sigmaMaxDeltaM(const BoundsProblem& p, const VariableLayout& L, const Vec
   for (unsigned mask = 0; mask < (1u << V.size()); ++mask) {
     const VecX<Interval> z = vertexOf(box, V, mask);
     VecX<Interval> q = z.head(L.n);
-    if (L.drop_first) q(0) = Interval(0.0);
-    if (L.drop_last) q(L.n - 1) = Interval(0.0);
+    zeroInvariantAngles(L, q);
     const std::vector<BodyParams<Interval>> act = p.uncertainty->bodies<Interval>(p.robot(), VecX<Interval>(z.tail(L.np)));
     std::vector<BodyParams<Interval>> diff = nom;
     for (size_t i = 0; i < diff.size(); ++i) diff[i] = {nom[i].m - act[i].m, nom[i].h - act[i].h, nom[i].I_O - act[i].I_O};
@@ -1578,14 +1584,12 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
   const RobotModel& m = p.robot();
   const VecX<IDual> Z = dualsOver(box, slots);
   VecX<IDual> qd = Z.head(L.n);
-  if (L.drop_first) qd(0) = IDual(Interval(0.0));
-  if (L.drop_last) qd(L.n - 1) = IDual(Interval(0.0));
+  zeroInvariantAngles(L, qd);
   const SplitDual Mbar = splitDual(massMatrixLocal(m, qd, nominalBodies<IDual>(m)), slots);
   const SplitDual Mpi = splitDual(massMatrixLocal(m, qd, p.uncertainty->bodies<IDual>(m, VecX<IDual>(Z.tail(L.np)))), slots);
   const Centred ct = centredOffsets(box);
   VecX<Interval> qc = ct.C.head(L.n);
-  if (L.drop_first) qc(0) = Interval(0.0);
-  if (L.drop_last) qc(L.n - 1) = Interval(0.0);
+  zeroInvariantAngles(L, qc);
   const IMatrix Mbar_c = massMatrixLocal(m, qc, nominalBodies<Interval>(m));
   const IMatrix Mpi_c = massMatrixLocal(m, qc, p.uncertainty->bodies<Interval>(m, VecX<Interval>(ct.C.tail(L.np))));
   const IMatrix W = solvePreconditioned<Interval>(Mpi_c, Mbar_c);  // throws if M_pi(c) is not proved regular
