@@ -736,6 +736,95 @@ TEST_CASE("the certifier's M (local frames) and M1 agree with the KDL-checked mo
   }
 }
 
+TEST_CASE("C's coefficients (body and base frames) agree with the KDL-checked biasForces; their intervals and duals hold",
+          "[bounds][model]") {
+  // alpha_dC's enclosure takes C = sum_{a <= b} theta_dot_a theta_dot_b c_ab + g from
+  // biasCoefficientsLocal and biasCoefficients (Christoffel sums through composite inertias)
+  // and intersects them, so both are checked on their own against biasForces (the recursive
+  // Newton-Euler algorithm in the base frame, checked against KDL in test_model): floating point,
+  // interval enclosures over boxes against points inside, and dual derivatives against central
+  // differences.
+  for (const char* path : {"data/problems/planar2r.yaml", "data/problems/elbow3.yaml", "data/problems/puma560.yaml",
+                           "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    const int n = s.m.dof();
+    const VecX<Interval> P = s.u.box();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+    auto quadratic = [&](const auto& C, const Eigen::VectorXd& qd, auto value) {  // sum qd_a qd_b c_ab + g
+      Eigen::VectorXd v(n);
+      for (int j = 0; j < n; ++j) v(j) = value(C.g(j));
+      int k = 0;
+      for (int a = 0; a < n; ++a)
+        for (int b = a; b < n; ++b, ++k)
+          for (int j = 0; j < n; ++j) v(j) += qd(a) * qd(b) * value(C.c[k](j));
+      return v;
+    };
+    auto id = [](double x) { return x; };
+    int outside = 0;
+    double worst = 0.0, worst_d = 0.0;
+    for (int t = 0; t < 30; ++t) {
+      Eigen::VectorXd q(n), qd(n), pi(P.size());
+      for (int i = 0; i < n; ++i) {
+        q(i) = 3.0 * u(rng);
+        qd(i) = u(rng);
+      }
+      for (int i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
+      const std::vector<BodyParams<double>> B = s.u.bodies<double>(s.m, pi);
+      const auto F = forwardKinematics<double>(s.m, q);
+      const Eigen::VectorXd C = biasForces(s.m, F, qd, s.m.gravity, B);
+      for (const Eigen::VectorXd& c : {quadratic(biasCoefficientsLocal<double>(s.m, q, s.m.gravity, B), qd, id),
+                                       quadratic(biasCoefficients<double>(s.m, F, s.m.gravity, B), qd, id)})
+        worst = std::max(worst, (c - C).norm() / (1.0 + C.norm()));
+      // intervals over a box of half-width 0.05 in theta around q, the whole parameter box
+      VecX<Interval> qb(n);
+      for (int i = 0; i < n; ++i) qb(i) = Interval(q(i) - 0.05, q(i) + 0.05);
+      const std::vector<BodyParams<Interval>> BI = s.u.bodies<Interval>(s.m, VecX<Interval>(P));
+      const BiasCoefficients<Interval> encs[2] = {biasCoefficientsLocal<Interval>(s.m, qb, s.m.gravity, BI),
+                                                  biasCoefficients<Interval>(s.m, forwardKinematics<Interval>(s.m, qb), s.m.gravity, BI)};
+      for (int k = 0; k < 10; ++k) {
+        Eigen::VectorXd qk(n), pk(P.size());
+        for (int i = 0; i < n; ++i) qk(i) = q(i) + 0.05 * u(rng);
+        for (int i = 0; i < P.size(); ++i) pk(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
+        const std::vector<BodyParams<double>> Bk = s.u.bodies<double>(s.m, pk);
+        const BiasCoefficients<double> ck = biasCoefficientsLocal<double>(s.m, qk, s.m.gravity, Bk);
+        for (const BiasCoefficients<Interval>& e : encs)
+          for (int j = 0; j < n; ++j) {
+            outside += !e.g(j).contains(ck.g(j));
+            for (size_t p = 0; p < ck.c.size(); ++p) outside += !e.c[p](j).contains(ck.c[p](j));
+          }
+      }
+      // derivatives in theta at q (duals over the point) against central differences of C
+      VecX<IDual> qD(n);
+      for (int i = 0; i < n; ++i) qD(i) = IDual::variable(Interval(q(i)), i, n);
+      std::vector<BodyParams<IDual>> BD;
+      for (const BodyParams<double>& b : B) {
+        BodyParams<IDual> d;
+        d.m = IDual(b.m);
+        for (int r = 0; r < 3; ++r) {
+          d.h(r) = IDual(b.h(r));
+          for (int c = 0; c < 3; ++c) d.I_O(r, c) = IDual(b.I_O(r, c));
+        }
+        BD.push_back(d);
+      }
+      const BiasCoefficients<IDual> dual = biasCoefficientsLocal<IDual>(s.m, qD, s.m.gravity, BD);
+      for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd qp = q, qm = q;
+        qp(j) += 1e-6;
+        qm(j) -= 1e-6;
+        const Eigen::VectorXd fd = (biasForces(s.m, forwardKinematics<double>(s.m, qp), qd, s.m.gravity, B) -
+                                    biasForces(s.m, forwardKinematics<double>(s.m, qm), qd, s.m.gravity, B)) / 2e-6;
+        const Eigen::VectorXd dj = quadratic(dual, qd, [j](const IDual& x) { return x.deriv(j).mid(); });
+        worst_d = std::max(worst_d, (dj - fd).norm() / (1.0 + fd.norm()));
+      }
+    }
+    INFO(path << ": relative difference " << worst << ", derivatives " << worst_d << ", points outside " << outside);
+    CHECK(worst < 1e-12);
+    CHECK(worst_d < 1e-6);
+    CHECK(outside == 0);
+  }
+}
+
 TEST_CASE("the certifier's J^T J and tip position (a body frame) agree with the KDL-checked base-frame kinematics", "[bounds][model]") {
   // alpha_J and alpha_JI take J^T J with J's rows in a middle body's frame where the task rows
   // allow it (each block [v; w] whole or absent); the model library's geometricJacobian
@@ -862,13 +951,13 @@ TEST_CASE("theta_1 slices keep every configuration of W and an inside slice is i
   CHECK(classes[static_cast<int>(BoxClass::Boundary)] > 10);
 }
 
-TEST_CASE("an axisymmetric last body: M and M_pi do not depend on theta_n, and the check says so only where it holds",
+TEST_CASE("an axisymmetric last body: M, M_pi and C_pi do not depend on theta_n, and the check says so only where it holds",
           "[bounds][invariance]") {
-  // alpha_M, alpha_M1 and alpha_M2 drop theta_n (VariableLayout::drop_last) where
+  // alpha_M, alpha_M1, alpha_M2 and alpha_dC drop theta_n (VariableLayout::drop_last) where
   // UncertainModel::bodySymmetricAboutAxis proves the last body symmetric about its axis for every
   // pi: the PUMA's flange, whose payload sits on the axis. The invariance is checked here on
   // random configurations and parameters, independently of the check.
-  auto variesWithLast = [](const Setup& s, unsigned seed) {  // max relative change of M_pi as theta_n moves
+  auto variesWithLast = [](const Setup& s, unsigned seed) {  // max relative change of M_pi, C_pi as theta_n moves
     const VecX<Interval> P = s.u.box();
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -878,11 +967,17 @@ TEST_CASE("an axisymmetric last body: M and M_pi do not depend on theta_n, and t
       Eigen::VectorXd q(lim.size()), pi(P.size());
       for (int i = 0; i < lim.size(); ++i) q(i) = lim(i).lo() + (lim(i).hi() - lim(i).lo()) * u01(rng);
       for (int i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
+      Eigen::VectorXd qd(lim.size());
+      for (int i = 0; i < lim.size(); ++i) qd(i) = 2.0 * u01(rng) - 1.0;
       const std::vector<BodyParams<double>> bodies = s.u.bodies<double>(s.m, pi);
-      const Eigen::MatrixXd M0 = massMatrix(s.m, forwardKinematics<double>(s.m, q), bodies);
+      const auto F0 = forwardKinematics<double>(s.m, q);
+      const Eigen::MatrixXd M0 = massMatrix(s.m, F0, bodies);
+      const Eigen::VectorXd C0 = biasForces(s.m, F0, qd, s.m.gravity, bodies);  // alpha_dC drops theta_n too
       q(lim.size() - 1) = lim(lim.size() - 1).lo() + (lim(lim.size() - 1).hi() - lim(lim.size() - 1).lo()) * u01(rng);
-      const Eigen::MatrixXd M1 = massMatrix(s.m, forwardKinematics<double>(s.m, q), bodies);
-      worst = std::max(worst, (M1 - M0).norm() / M0.norm());
+      const auto F1 = forwardKinematics<double>(s.m, q);
+      const Eigen::MatrixXd M1 = massMatrix(s.m, F1, bodies);
+      const Eigen::VectorXd C1 = biasForces(s.m, F1, qd, s.m.gravity, bodies);
+      worst = std::max({worst, (M1 - M0).norm() / M0.norm(), (C1 - C0).norm() / (1.0 + C0.norm())});
     }
     return worst;
   };
@@ -892,7 +987,8 @@ TEST_CASE("an axisymmetric last body: M and M_pi do not depend on theta_n, and t
   CHECK(UncertainModel().bodySymmetricAboutAxis(puma.m, last));  // the nominal flange
   CHECK(puma.u.bodySymmetricAboutAxis(puma.m, last - 1));  // link 5 is symmetric about its axis too
   CHECK_FALSE(puma.u.bodySymmetricAboutAxis(puma.m, 2));  // link 3 (the forearm) is not
-  for (QuantityKind k : {QuantityKind::AlphaM, QuantityKind::AlphaM1, QuantityKind::AlphaM2}) CHECK(layoutOf(puma.bp, k).drop_last);
+  for (QuantityKind k : {QuantityKind::AlphaM, QuantityKind::AlphaM1, QuantityKind::AlphaM2, QuantityKind::AlphaDC})
+    CHECK(layoutOf(puma.bp, k).drop_last);
   CHECK(variesWithLast(puma, 3) < 1e-13);
 
   const std::string arm = "base: base_link, tip: flange, task_space: [x, y, z, rx, ry, rz]}\n"
@@ -901,6 +997,7 @@ TEST_CASE("an axisymmetric last body: M and M_pi do not depend on theta_n, and t
                                arm + "uncertainty: {payload: {link: link6, mass: [0.0, 1.0], com: [[0.0, 0.02], 0, [0.0, 0.05]]}}\n"));
   CHECK_FALSE(off.u.bodySymmetricAboutAxis(off.m, last));
   CHECK_FALSE(layoutOf(off.bp, QuantityKind::AlphaM2).drop_last);
+  CHECK_FALSE(layoutOf(off.bp, QuantityKind::AlphaDC).drop_last);
   CHECK(layoutOf(off.bp, QuantityKind::AlphaM).drop_last);  // M-bar is the nominal arm's
   CHECK(variesWithLast(off, 5) > 1e-6);  // the invariance test above can fail
   const Setup expl(writeProblem("cstab-test-puma-inertia.yaml", "puma560.urdf",

@@ -229,16 +229,22 @@ template <class S> void shiftToMassCentreJoint(const RobotModel& m, ChainFrames<
 
 // Does the quantity stay the same when the last joint moves? The tip position and the task
 // Jacobian do not when the last joint is revolute and the tip lies on its axis (then neither
-// p_tip nor any joint axis moves with it): checked exactly, as above. M-bar and M_pi do not when
-// the last body is symmetric about that axis for every pi (UncertainModel::bodySymmetricAboutAxis:
-// the PUMA's flange with its payload on the axis), whatever the tip does.
+// p_tip nor any joint axis moves with it): checked exactly, as above. M-bar and M_pi, and so
+// C-bar - C_pi, do not when the last body is symmetric about that axis, nominally and for every
+// pi (UncertainModel::bodySymmetricAboutAxis: the PUMA's flange with its payload on the axis),
+// whatever the tip does.
 bool lastJointInvariant(const BoundsProblem& p, QuantityKind k) {
   const RobotModel& m = p.robot();
   if (m.dof() < 2) return false;
-  if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) {
+  if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC) {
     const UncertainModel none;  // the nominal body
-    const bool with_pi = k != QuantityKind::AlphaM && p.uncertain();
-    return (with_pi ? *p.uncertainty : none).bodySymmetricAboutAxis(m, m.dof() - 1);
+    const bool nominal = none.bodySymmetricAboutAxis(m, m.dof() - 1);
+    if (k == QuantityKind::AlphaM || !p.uncertain() || !nominal) return nominal;
+    // M1 and dC compare M-bar with M_pi: both bodies must be symmetric. C(theta, theta_dot) then
+    // does not depend on theta_n either: it comes from M (Lagrange: dM/dt theta_dot -
+    // d(theta_dot^T M theta_dot / 2)/dtheta) and from the potential, whose last centre of mass
+    // lies on the axis; only theta_dot_n stays.
+    return p.uncertainty->bodySymmetricAboutAxis(m, m.dof() - 1);
   }
   if (k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI && k != QuantityKind::BetaKin) return false;
   const ChainJoint& j = m.joints[m.dof() - 1];
@@ -336,23 +342,6 @@ namespace {
 // and n, with short lever arms. This is what makes the enclosures of M tight enough for the
 // 3- to 7-joint arms. The composite of bodies k >= j is carried inwards joint by joint; joints
 // i < j are reached by the relative transform body i -> body j, inverted.
-template <class S> struct RelFrame {
-  Mat3<S> R;
-  Vec3<S> p;
-};
-template <class S>
-RelFrame<S> jointStep(const ChainJoint& jt, const S& q) {  // body k-1 -> body k (coordinates of k in k-1)
-  RelFrame<S> f;
-  const Mat3<S> Ro = detail::cast3<S>(jt.R_origin);
-  f.p = detail::cast3<S>(jt.p_origin);
-  if (jt.kind == JointKind::Revolute) {
-    f.R = detail::mul(Ro, detail::axisRotation<S>(jt.axis, q));
-  } else {
-    f.R = Ro;
-    f.p = f.p + detail::mul(Ro, detail::cast3<S>(jt.axis)) * q;
-  }
-  return f;
-}
 template <class S>
 MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
@@ -538,9 +527,14 @@ template <class S> std::vector<BodyParams<S>> differenceBodies(const BoundsProbl
   return d;
 }
 
-// C-bar(theta, theta_dot) - C_pi(theta, theta_dot) without friction, with or without gravity's
-// part: Coriolis, centrifugal and gravity torques of the difference bodies (the positions taken
-// from the joint nearest the centres of mass: shiftToMassCentreJoint)
+// meet (above) for the values and derivatives of two enclosures of one function
+inline IDual meet(const IDual& a, const IDual& b) {
+  IDual r(meet(a.v, b.v));
+  r.n = std::max(a.n, b.n);
+  for (int k = 0; k < r.n; ++k) r.d[k] = meet(a.deriv(k), b.deriv(k));
+  return r;
+}
+
 // Holds the angles the quantity does not depend on (VariableLayout::drop_first, drop_last) at 0:
 // exact, see firstJointInvariant and lastJointInvariant.
 template <class S> void zeroInvariantAngles(const VariableLayout& L, VecX<S>& q) {
@@ -548,14 +542,41 @@ template <class S> void zeroInvariantAngles(const VariableLayout& L, VecX<S>& q)
   if (L.drop_last) q(L.n - 1) = S(0.0);
 }
 
+// C-bar(theta, theta_dot) - C_pi(theta, theta_dot) without friction, with or without gravity's
+// part: Coriolis, centrifugal and gravity torques of the difference bodies (the positions taken
+// from the joint nearest the centres of mass: shiftToMassCentreJoint). Floating point and the
+// local search's duals at a point; alpha_dC's enclosures use deltaBiasCoefficients.
 template <class S>
 VecX<S> deltaBias(const BoundsProblem& p, const VariableLayout& L, VecX<S> q, const VecX<S>& qd, const VecX<S>& pi,
                   bool with_gravity) {
   const RobotModel& m = p.robot();
   zeroInvariantAngles(L, q);
+  const Eigen::Vector3d g = with_gravity ? m.gravity : Eigen::Vector3d(Eigen::Vector3d::Zero());
+  const std::vector<BodyParams<S>> d = differenceBodies<S>(p, pi);
   ChainFrames<S> F = forwardKinematics<S>(m, q);
   shiftToMassCentreJoint(m, F);  // exact in real arithmetic: C does not depend on the origin
-  return biasForces(m, F, qd, with_gravity ? m.gravity : Eigen::Vector3d(Eigen::Vector3d::Zero()), differenceBodies<S>(p, pi));
+  return biasForces(m, F, qd, g, d);
+}
+
+// The coefficients of C-bar - C_pi without friction as a quadratic form in theta_dot plus
+// gravity's part (biasCoefficients: sum_{a <= b} theta_dot_a theta_dot_b c_ab + g), for
+// intervals: the intersection of the body-frame and the base-frame (shifted) forms. A
+// development probe (not in the repo) over 20 random boxes of half-width 0.02-0.3 on the PUMA,
+// the Panda and elbow3 measured them 2-3x narrower than the bias forces at unit speeds and their
+// differences, which this replaces in alpha_dC's enclosure, at a fifth of the cost.
+template <class S>
+BiasCoefficients<S> deltaBiasCoefficients(const BoundsProblem& p, const VariableLayout& L, VecX<S> q, const VecX<S>& pi) {
+  const RobotModel& m = p.robot();
+  zeroInvariantAngles(L, q);
+  const std::vector<BodyParams<S>> d = differenceBodies<S>(p, pi);
+  BiasCoefficients<S> c = biasCoefficientsLocal<S>(m, q, m.gravity, d);
+  ChainFrames<S> F = forwardKinematics<S>(m, q);
+  shiftToMassCentreJoint(m, F);
+  const BiasCoefficients<S> b = biasCoefficients<S>(m, F, m.gravity, d);
+  for (Eigen::Index j = 0; j < c.g.size(); ++j) c.g(j) = meet(c.g(j), b.g(j));
+  for (size_t k = 0; k < c.c.size(); ++k)
+    for (Eigen::Index j = 0; j < c.g.size(); ++j) c.c[k](j) = meet(c.c[k](j), b.c[k](j));
+  return c;
 }
 
 template <class S>
@@ -1114,22 +1135,13 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<
   return out;
 }
 
-// theta_dot = e_a + e_b in S (a or b < 0: left out), the speeds at which deltaBias gives the
-// coefficients of its quadratic form
-template <class S> VecX<S> unitSpeeds(int n, int a, int b) {
-  VecX<S> e(n);
-  for (int i = 0; i < n; ++i) e(i) = S(0.0);
-  if (a >= 0) e(a) = S(1.0);
-  if (b >= 0) e(b) = S(1.0);
-  return e;
-}
-
 // alpha_dC with the speeds resolved inside the enclosure (VariableLayout::inner_speeds).
 // Without friction, C-bar - C_pi is a quadratic form in theta_dot plus gravity's part,
 //   v(theta, theta_dot) = sum_{a <= b} theta_dot_a theta_dot_b c_ab(theta) + g(theta),
 // so each box computes, once per vertex of its body parameters, c_ab and g at the centre
-// theta_c and their derivatives over the box's theta (interval duals; c_aa and c_ab + c_aa + c_bb
-// are the bias forces at theta_dot = e_a and e_a + e_b, without gravity). For theta_dot in a
+// theta_c and their derivatives over the box's theta (interval duals; deltaBiasCoefficients,
+// the Christoffel form through composite inertias, in body frames and in the base frame,
+// intersected). For theta_dot in a
 // sub-box S of the speed ball and t = theta - theta_c in T, by the mean-value theorem
 //   dv/dt_s           in sum_{a <= b} S_a S_b dc_ab/dtheta_s(box) + dg/dtheta_s(box),
 //   dv/dtheta_dot_a   in sum_b (1 + [a = b]) S_b c_ab(box) - d friction / dtheta_dot_a,
@@ -1240,7 +1252,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   if (!contractToBall(R, S0)) return 0.0;  // no speed of the box is in V: nothing to bound
   std::vector<int> th;  // dual slot -> theta index: the angles that vary and that the quantity depends on
   for (int i = 0; i < n; ++i)
-    if (box(i).lo() != box(i).hi() && !(L.drop_first && i == 0)) th.push_back(i);
+    if (box(i).lo() != box(i).hi() && !(L.drop_first && i == 0) && !(L.drop_last && i == n - 1)) th.push_back(i);
   const int ns = static_cast<int>(th.size());
   if (n + ns > kMaxDual) return kInf;  // more variables than the duals carry: no bound from this box
   const Centred ct = centredOffsets(box);
@@ -1252,8 +1264,6 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b) pairs.emplace_back(a, b);
   const int np = static_cast<int>(pairs.size());
-  auto unitI = [&](int a, int b) { return unitSpeeds<Interval>(n, a, b); };
-  auto unitD = [&](int a, int b) { return unitSpeeds<IDual>(n, a, b); };
   VecX<IDual> qb(n);  // theta over the box, the varying angles as dual variables
   for (int i = 0; i < n; ++i) qb(i) = IDual(box(i));
   for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
@@ -1283,28 +1293,13 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         cb(j) = meet(mv, over(j).v);
       }
     };
-    const VecX<Interval> zeroI = unitI(-1, -1);
-    fill(deltaBias<Interval>(p, L, qc, zeroI, pib, true), deltaBias<IDual>(p, L, qb, unitD(-1, -1), pid, true), E.g,
-         E.gbox, E.dg);
+    const BiasCoefficients<Interval> Cc = deltaBiasCoefficients<Interval>(p, L, qc, pib);
+    const BiasCoefficients<IDual> Cd = deltaBiasCoefficients<IDual>(p, L, qb, pid);
+    fill(Cc.g, Cd.g, E.g, E.gbox, E.dg);
     E.c.resize(np);
     E.cbox.resize(np);
     E.dc.resize(np);
-    std::vector<VecX<Interval>> diagC(n);
-    std::vector<VecX<IDual>> diagD(n);
-    for (int a = 0; a < n; ++a) {
-      diagC[a] = deltaBias<Interval>(p, L, qc, unitI(a, -1), pib, false);
-      diagD[a] = deltaBias<IDual>(p, L, qb, unitD(a, -1), pid, false);
-    }
-    for (int k = 0; k < np; ++k) {
-      const int a = pairs[k].first, b = pairs[k].second;
-      if (a == b) {
-        fill(diagC[a], diagD[a], E.c[k], E.cbox[k], E.dc[k]);
-      } else {
-        const VecX<Interval> cc = deltaBias<Interval>(p, L, qc, unitI(a, b), pib, false) - diagC[a] - diagC[b];
-        const VecX<IDual> cd = deltaBias<IDual>(p, L, qb, unitD(a, b), pid, false) - diagD[a] - diagD[b];
-        fill(cc, cd, E.c[k], E.cbox[k], E.dc[k]);
-      }
-    }
+    for (int k = 0; k < np; ++k) fill(Cc.c[k], Cd.c[k], E.c[k], E.cbox[k], E.dc[k]);  // pairs in biasCoefficients' order
     X.push_back(std::move(E));
   }
   // friction parameter vertices (at most 2^6; beyond, their ranges as intervals)

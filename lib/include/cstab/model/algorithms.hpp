@@ -282,4 +282,153 @@ VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& 
   return biasForces(m, f, qd, gravity, nominalBodies<S>(m));
 }
 
+// Body k's frame in body k-1's coordinates (body -1: the base), for the algorithms that work in
+// body frames (here biasCoefficientsLocal; in the certifier M and J as well).
+template <class S> struct RelFrame {
+  Mat3<S> R;
+  Vec3<S> p;
+};
+template <class S>
+RelFrame<S> jointStep(const ChainJoint& jt, const S& q) {  // body k-1 -> body k (coordinates of k in k-1)
+  RelFrame<S> f;
+  const Mat3<S> Ro = detail::cast3<S>(jt.R_origin);
+  f.p = detail::cast3<S>(jt.p_origin);
+  if (jt.kind == JointKind::Revolute) {
+    f.R = detail::mul(Ro, detail::axisRotation<S>(jt.axis, q));
+  } else {
+    f.R = Ro;
+    f.p = f.p + detail::mul(Ro, detail::cast3<S>(jt.axis)) * q;
+  }
+  return f;
+}
+// The bias forces as a quadratic form in theta_dot plus gravity's part,
+//   C(theta, theta_dot) = sum_{a <= b} theta_dot_a theta_dot_b c_ab(theta) + g(theta),
+// each coefficient directly (no differences of bias forces at unit speeds). With S_i joint i's
+// motion subspace and I^c_k the composite inertia of bodies k..n-1, all in body k's frame, the
+// recursive Newton-Euler algorithm sums to
+//   c_ab(j) = S_j . [I^c_k (S_a x S_b) + S_a x* I^c_k S_b + S_b x* I^c_k S_a]   (a < b),
+//   c_aa(j) = S_j . [S_a x* I^c_k S_a],                 k = max(a, b, j),
+//   g(j)    = S_j . I^c_j a_g,   a_g = [0; -gravity] in body j's frame,
+// the Christoffel form of C through composite inertias. The same numbers in exact arithmetic in
+// any frame; in interval arithmetic biasCoefficientsLocal evaluates each term in the frame of the
+// outermost joint it involves (the composite carried inwards as in the certifier's mass matrix),
+// biasCoefficients in the frame of given ChainFrames. c is ordered by pairs (0,0), (0,1), ...,
+// (0,n-1), (1,1), ..., (n-1,n-1).
+template <class S> struct BiasCoefficients {
+  VecX<S> g;
+  std::vector<VecX<S>> c;
+};
+namespace detail {
+// The sums above for one k: Sv[i] (i <= k) and comp (I^c_k) in one frame, ag = -gravity there.
+template <class S>
+void biasCoefficientsAt(int n, int k, const std::vector<Vec6<S>>& Sv, const BodyParams<S>& comp, const Vec3<S>& ag,
+                        BiasCoefficients<S>& out) {
+  auto inertiaTimes = [&](const Vec6<S>& X) {  // I^c_k X = [I_O w + h x v; m v - h x w]
+    const Vec3<S> w = X.template head<3>(), v = X.template tail<3>();
+    Vec6<S> r;
+    r.template head<3>() = mul(comp.I_O, w) + cross(comp.h, v);
+    r.template tail<3>() = v * comp.m - cross(comp.h, w);
+    return r;
+  };
+  auto crossMotion = [](const Vec6<S>& V, const Vec6<S>& X) {
+    Vec6<S> r;
+    const Vec3<S> w = V.template head<3>(), v = V.template tail<3>(), a = X.template head<3>(), b = X.template tail<3>();
+    r.template head<3>() = cross(w, a);
+    r.template tail<3>() = cross(v, a) + cross(w, b);
+    return r;
+  };
+  auto crossForce = [](const Vec6<S>& V, const Vec6<S>& F) {
+    Vec6<S> r;
+    const Vec3<S> w = V.template head<3>(), v = V.template tail<3>(), a = F.template head<3>(), b = F.template tail<3>();
+    r.template head<3>() = cross(w, a) + cross(v, b);
+    r.template tail<3>() = cross(w, b);
+    return r;
+  };
+  auto dot6 = [](const Vec6<S>& a, const Vec6<S>& b) {
+    S v = a(0) * b(0);
+    for (int r = 1; r < 6; ++r) v = v + a(r) * b(r);
+    return v;
+  };
+  std::vector<Vec6<S>> P(static_cast<size_t>(k + 1));
+  for (int i = 0; i <= k; ++i) P[i] = inertiaTimes(Sv[i]);
+  Vec6<S> A;
+  for (int r = 0; r < 3; ++r) {
+    A(r) = S(0.0);
+    A(3 + r) = ag(r);
+  }
+  out.g(k) = dot6(Sv[k], inertiaTimes(A));
+  for (int a = 0; a <= k; ++a)
+    for (int b = a; b <= k; ++b) {
+      Vec6<S> Y = crossForce(Sv[a], P[b]);
+      if (a < b) Y = Y + crossForce(Sv[b], P[a]) + inertiaTimes(crossMotion(Sv[a], Sv[b]));
+      VecX<S>& c = out.c[static_cast<size_t>(a * n - a * (a - 1) / 2 + (b - a))];
+      if (b == k) {
+        for (int j = 0; j <= k; ++j) c(j) = dot6(Sv[j], Y);
+      } else {
+        c(k) = dot6(Sv[k], Y);
+      }
+    }
+}
+template <class S> BiasCoefficients<S> emptyCoefficients(int n) {
+  BiasCoefficients<S> out;
+  out.g = VecX<S>(n);
+  out.c.assign(static_cast<size_t>(n * (n + 1) / 2), VecX<S>(n));
+  return out;
+}
+}  // namespace detail
+
+// In body frames (term by term in the outermost joint's frame).
+template <class S>
+BiasCoefficients<S> biasCoefficientsLocal(const RobotModel& m, const VecX<S>& q, const Eigen::Vector3d& gravity,
+                                          const std::vector<BodyParams<S>>& bodies) {
+  const int n = m.dof();
+  std::vector<RelFrame<S>> step(n);
+  for (int k = 0; k < n; ++k) step[k] = jointStep<S>(m.joints[k], q(k));
+  const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
+  const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+  std::vector<BodyParams<S>> comp(n);  // composite of bodies k..n-1 in body k's frame
+  comp[n - 1] = bodies[n - 1];
+  for (int k = n - 2; k >= 0; --k) comp[k] = addParams(bodies[k], transformParams(comp[k + 1], step[k + 1].R, step[k + 1].p));
+  BiasCoefficients<S> out = detail::emptyCoefficients<S>(n);
+  Vec3<S> ag;  // -gravity in body k's frame
+  for (int r = 0; r < 3; ++r) ag(r) = S(-gravity(r));
+  std::vector<Vec6<S>> Sv(n);
+  for (int k = 0; k < n; ++k) {
+    ag = detail::mul(Mat3<S>(step[k].R.transpose()), ag);
+    Mat3<S> Rb = I3;  // body k in body i's coordinates
+    Vec3<S> pb = zero;
+    for (int i = k; i >= 0; --i) {  // motion subspaces of joints i <= k in body k's frame
+      if (i < k) {
+        pb = step[i + 1].p + detail::mul(step[i + 1].R, pb);
+        Rb = detail::mul(step[i + 1].R, Rb);
+      }
+      const Mat3<S> RbT = Rb.transpose();
+      const Vec3<S> z = detail::mul(RbT, detail::cast3<S>(m.joints[i].axis));
+      const bool rev = m.joints[i].kind == JointKind::Revolute;
+      Sv[i].template head<3>() = rev ? z : zero;
+      Sv[i].template tail<3>() = rev ? Vec3<S>(detail::cross(Vec3<S>(-detail::mul(RbT, pb)), z)) : z;  // origin x axis
+    }
+    detail::biasCoefficientsAt(n, k, Sv, comp[k], ag, out);
+  }
+  return out;
+}
+
+// In the base frame, from given frames (spatial quantities about the frames' origin).
+template <class S>
+BiasCoefficients<S> biasCoefficients(const RobotModel& m, const ChainFrames<S>& f, const Eigen::Vector3d& gravity,
+                                     const std::vector<BodyParams<S>>& bodies) {
+  const int n = m.dof();
+  std::vector<Vec6<S>> Sv(n);
+  for (int i = 0; i < n; ++i) Sv[i] = motionSubspace(m, f, i);
+  BiasCoefficients<S> out = detail::emptyCoefficients<S>(n);
+  Vec3<S> ag;
+  for (int r = 0; r < 3; ++r) ag(r) = S(-gravity(r));
+  BodyParams<S> comp = transformParams(bodies[n - 1], f.R[n - 1], f.p[n - 1]);
+  for (int k = n - 1; k >= 0; --k) {
+    if (k < n - 1) comp = addParams(comp, transformParams(bodies[k], f.R[k], f.p[k]));
+    detail::biasCoefficientsAt(n, k, Sv, comp, ag, out);
+  }
+  return out;
+}
+
 }  // namespace cstab
