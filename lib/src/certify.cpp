@@ -1089,8 +1089,11 @@ std::vector<int> vertexDims(const BoundsProblem& p, QuantityKind k, const Variab
   // elbow3 its vertices cost more than they save.
   const bool friction_vertices = k == QuantityKind::AlphaDC && L.inner_speeds;
   const bool bodies_affine = p.uncertainty->affineOver(VecX<Interval>(box.tail(L.np)));
+  // alpha_dC is convex in each mass separately (UncertainModel::isMass), centres of mass varying
+  // or not: a coordinate-wise convex function is largest at a vertex of those coordinates
+  auto mass = [&](int i) { return k == QuantityKind::AlphaDC && p.uncertainty->isMass(i - L.n - L.nv); };
   for (int i = L.n + L.nv; i < L.size(); ++i)
-    if (varies(i) && (friction(i) ? friction_vertices : bodies_affine)) out.push_back(i);
+    if (varies(i) && (friction(i) ? friction_vertices : bodies_affine || mass(i))) out.push_back(i);
   if (static_cast<int>(out.size()) > kMaxVertexDims) out.clear();
   return out;
 }
@@ -1237,7 +1240,7 @@ std::vector<std::vector<double>> multiplierCandidates(const std::vector<double>&
 
 struct DcExpansion {
   std::vector<IVector> c, cbox;          // c_ab at theta_c; over the box
-  std::vector<std::vector<IVector>> dc;  // [pair][slot]: dc_ab/dtheta over the box
+  std::vector<std::vector<IVector>> dc;  // [pair][slot]: dc_ab/dz_th[slot] over the box
   IVector g, gbox;
   std::vector<IVector> dg;  // [slot]
 };
@@ -1250,23 +1253,32 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   const double R = p.workspace->maxJointSpeed();
   VecX<Interval> S0 = box.segment(L.n, L.nv);
   if (!contractToBall(R, S0)) return 0.0;  // no speed of the box is in V: nothing to bound
-  std::vector<int> th;  // dual slot -> theta index: the angles that vary and that the quantity depends on
+  const Centred ct = centredOffsets(box);
+  // parameter vertices: body parameters (the masses; all of them where the model is affine in
+  // them) and friction
+  std::vector<int> bodyV, fricV;
+  const std::vector<int> vdims = vertexDims(p, QuantityKind::AlphaDC, L, box);
+  for (int i : vdims) (p.uncertainty->isFriction(i - L.n - L.nv) ? fricV : bodyV).push_back(i);
+  // dual slot -> z index: the angles that vary and that the quantity depends on, then the body
+  // parameters that vary and are not taken vertex by vertex (centres of mass, inertias), so that
+  // their widths enter the mean-value forms (second order) and can be split like an angle
+  std::vector<int> th;
   for (int i = 0; i < n; ++i)
     if (box(i).lo() != box(i).hi() && !(L.drop_first && i == 0) && !(L.drop_last && i == n - 1)) th.push_back(i);
+  for (int i = L.n + L.nv; i < L.size(); ++i)
+    if (box(i).lo() != box(i).hi() && !p.uncertainty->isFriction(i - L.n - L.nv) &&
+        std::find(vdims.begin(), vdims.end(), i) == vdims.end())
+      th.push_back(i);
   const int ns = static_cast<int>(th.size());
   if (n + ns > kMaxDual) return kInf;  // more variables than the duals carry: no bound from this box
-  const Centred ct = centredOffsets(box);
-  // parameter vertices: body parameters (where the model is affine in them) and friction
-  std::vector<int> bodyV, fricV;
-  for (int i : vertexDims(p, QuantityKind::AlphaDC, L, box))
-    (p.uncertainty->isFriction(i - L.n - L.nv) ? fricV : bodyV).push_back(i);
   std::vector<std::pair<int, int>> pairs;
   for (int a = 0; a < n; ++a)
     for (int b = a; b < n; ++b) pairs.emplace_back(a, b);
   const int np = static_cast<int>(pairs.size());
   VecX<IDual> qb(n);  // theta over the box, the varying angles as dual variables
   for (int i = 0; i < n; ++i) qb(i) = IDual(box(i));
-  for (int s = 0; s < ns; ++s) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
+  for (int s = 0; s < ns; ++s)
+    if (th[s] < n) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
   const std::vector<ActiveConstraint> active = activeConstraints(p, L, box, th, qb);
   // expansions, one per vertex of the body parameters
   std::vector<DcExpansion> X;
@@ -1276,8 +1288,15 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     bodyPi.push_back(pib);
     DcExpansion E;
     const VecX<Interval> qc = ct.C.head(n);
-    VecX<IDual> pid(L.np);
+    VecX<IDual> pid(L.np);  // the parameters over the box, the slot ones as dual variables
+    VecX<Interval> pic = pib;  // and at the centre
     for (int i = 0; i < L.np; ++i) pid(i) = IDual(pib(i));
+    for (int s = 0; s < ns; ++s)
+      if (th[s] >= n) {
+        const int i = th[s] - L.n - L.nv;
+        pid(i) = IDual::variable(pib(i), s, ns);
+        pic(i) = ct.C(th[s]);
+      }
     // an IVector's value and slot derivatives from duals; the value over the box intersected
     // with the mean-value form from the centre
     auto fill = [&](const VecX<Interval>& at_c, const VecX<IDual>& over, IVector& cc, IVector& cb, std::vector<IVector>& d) {
@@ -1293,7 +1312,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         cb(j) = meet(mv, over(j).v);
       }
     };
-    const BiasCoefficients<Interval> Cc = deltaBiasCoefficients<Interval>(p, L, qc, pib);
+    const BiasCoefficients<Interval> Cc = deltaBiasCoefficients<Interval>(p, L, qc, pic);
     const BiasCoefficients<IDual> Cd = deltaBiasCoefficients<IDual>(p, L, qb, pid);
     fill(Cc.g, Cd.g, E.g, E.gbox, E.dg);
     E.c.resize(np);
@@ -1304,7 +1323,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   }
   // friction parameter vertices (at most 2^6; beyond, their ranges as intervals)
   if (fricV.size() > 6) fricV.clear();
-  const int cnt = n + ns;  // dual slots of a sub-box: speeds, then theta offsets
+  const int cnt = n + ns;  // dual slots of a sub-box: speeds, then the offsets of th
   struct Sub {
     VecX<Interval> S;
     int bv = 0;
@@ -1338,16 +1357,25 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       v0(j) = gj;
       vc0(j) = E.g(j);
     }
+    // v0 += theta_dot_a theta_dot_b c_ab, as the dual product of the speeds' product (speed
+    // slots only) and c_ab (theta slots only) would give it, without its zero products; for a = b
+    // with the square's enclosure, which is narrower where S_a holds 0
     for (int k = 0; k < np; ++k) {
       const int a = pairs[k].first, b = pairs[k].second;
-      const IDual qq = qd(a) * qd(b);
+      const Interval qq = a == b ? sqr(e.S(a)) : e.S(a) * e.S(b);
+      const Interval twoSa = Interval(2.0) * e.S(a);
       const Interval qqc = sci(a) * sci(b);
       for (int j = 0; j < n; ++j) {
-        IDual cj(E.cbox[k](j));
-        cj.n = cnt;
-        for (int q = 0; q < cnt; ++q) cj.d[q] = Interval(0.0);
-        for (int s = 0; s < ns; ++s) cj.d[n + s] = E.dc[k][s](j);
-        v0(j) += qq * cj;
+        const Interval& c = E.cbox[k](j);
+        IDual& v = v0(j);
+        v.v += qq * c;
+        if (a == b) {
+          v.d[a] += twoSa * c;
+        } else {
+          v.d[a] += e.S(b) * c;
+          v.d[b] += e.S(a) * c;
+        }
+        for (int s = 0; s < ns; ++s) v.d[n + s] += qq * E.dc[k][s](j);
         vc0(j) += qqc * E.c[k](j);
       }
     }

@@ -82,6 +82,17 @@ class UncertainModel {
   // mass. An explicit inertia parameter on the body fails it. Also valid for a default-
   // constructed (empty) set: the nominal body.
   bool bodySymmetricAboutAxis(const RobotModel& m, int j) const;
+  // True when parameter i is a mass (a link's or the payload's). Every body parameter is affine
+  // in one mass with the other parameters fixed (linkParams: m, m c and I_c(m) - m [c]^2 with an
+  // explicit, a mass-scaled or no I_c; the payload a point mass), so a norm of something linear
+  // in the body parameters (C-bar - C_pi) is convex in each mass and largest at one of its ends,
+  // whatever the centres of mass do.
+  bool isMass(int i) const {
+    if (i >= 0 && i == payload_) return true;
+    for (const LinkParams& l : links_)
+      if (l.mass >= 0 && i == l.mass) return true;
+    return false;
+  }
   //! True when parameter i is a joint's friction coefficient (it enters C only, linearly).
   bool isFriction(int i) const {
     for (const Friction& f : friction_)
