@@ -259,6 +259,19 @@ bool lastJointInvariant(const BoundsProblem& p, QuantityKind k) {
   return true;
 }
 
+// An upper bound of x_u^2 + x_v^2 over the polygon (either term optional; rounded upwards): its
+// farthest vertex from the origin, a convex function's maximum over a convex polygon.
+double polygonNorm2Upper(const std::vector<Eigen::Vector2d>& P, bool u = true, bool v = true) {
+  Interval r(0.0);
+  for (const Eigen::Vector2d& c : P) {
+    Interval s(0.0);
+    if (u) s += sqr(Interval(c(0)));
+    if (v) s += sqr(Interval(c(1)));
+    r = hull(r, s);
+  }
+  return r.hi();
+}
+
 // Which joints move the tip's position (and so can change whether a configuration is in W).
 // Joint j does not when it is revolute and the tip, fixed in body j's frame because no later
 // joint moves it, lies on joint j's axis: checked exactly in interval arithmetic from the
@@ -310,14 +323,12 @@ InvariantConstraints invariantConstraints(const BoundsProblem& p, const Variable
   const std::vector<Eigen::Vector2d>& P = w.polygon();
   if (P.size() >= 3) {
     c.radial = true;
-    Interval hi(0.0);
     double lo = kInf;
     for (size_t i = 0; i < P.size(); ++i) {
       const Eigen::Vector2d& A = P[i];
       const Eigen::Vector2d& B = P[(i + 1) % P.size()];
       const Interval ax(A(0)), ay(A(1)), dx = Interval(B(0)) - ax, dy = Interval(B(1)) - ay;
       const Interval a2 = sqr(ax) + sqr(ay), b2 = sqr(Interval(B(0))) + sqr(Interval(B(1)));
-      hi = Interval(std::max(hi.hi(), a2.hi()));
       // a lower bound of the squared distance from the axis to edge AB: to its nearer end where
       // the foot of the perpendicular is proved off the edge, else to its line
       const Interval ad = ax * dx + ay * dy, bd = Interval(B(0)) * dx + Interval(B(1)) * dy;
@@ -327,7 +338,7 @@ InvariantConstraints invariantConstraints(const BoundsProblem& p, const Variable
       else e = (sqr(ax * dy - ay * dx) / (sqr(dx) + sqr(dy))).lo();
       lo = std::min(lo, e);
     }
-    c.rho2_max = hi.hi();
+    c.rho2_max = polygonNorm2Upper(P);
     c.rho2_min = w.containsTaskPoint(0.0, 0.0) ? 0.0 : std::max(0.0, lo);
   }
   return c;
@@ -965,14 +976,7 @@ double xNorm2OverW(const Workspace& w) {
     else if (w.hasHeight() && row == w.heightRow()) in_h = true;
     else return inf;
   }
-  Interval plane(0.0);
-  for (const Eigen::Vector2d& c : w.polygon()) {
-    Interval s(0.0);
-    if (in_u) s += sqr(Interval(c(0)));
-    if (in_v) s += sqr(Interval(c(1)));
-    plane = hull(plane, s);
-  }
-  Interval total = plane;
+  Interval total(polygonNorm2Upper(w.polygon(), in_u, in_v));
   if (in_h) total += hull(sqr(Interval(w.heightLo())), sqr(Interval(w.heightHi())));
   return total.hi();
 }
