@@ -904,11 +904,6 @@ bool contractSpeeds(const BoundsProblem& p, const VariableLayout& L, VecX<Interv
   return true;
 }
 
-// quantityAt and inDomain for a layout the caller computed once (the public ones, in namespace
-// cstab, compute it per call)
-double quantityAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z);
-bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z);
-
 // Heuristic local ascent from a witness, staying in the domain (coordinate steps, shrinking).
 void localAscent(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, Eigen::VectorXd& z, double& v) {
   double step = 1e-2;
@@ -1001,6 +996,8 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
 
 namespace {
 // quantityAt and inDomain for a layout computed once (certifyQuantity's hot path)
+}  // namespace
+
 double quantityAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z) {
   if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) return 0.0;  // by definition
   const Eigen::MatrixXd G = gMatrix<double>(p, k, L, z);
@@ -1023,7 +1020,6 @@ bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::Vect
   }
   return true;
 }
-}  // namespace
 
 double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z) {
   return quantityAt(p, k, layoutOf(p, k), z);
@@ -1031,7 +1027,11 @@ double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd&
 
 bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z, Eigen::MatrixXd& G,
                            std::vector<Eigen::MatrixXd>& dG) {
-  const VariableLayout L = layoutOf(p, k);
+  return gMatrixAndDerivatives(p, k, layoutOf(p, k), z, G, dG);
+}
+
+bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z,
+                           Eigen::MatrixXd& G, std::vector<Eigen::MatrixXd>& dG) {
   const int N = L.size();
   if (N > kMaxDual || z.size() != N) return false;
   if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) return false;

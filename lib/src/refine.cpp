@@ -174,7 +174,7 @@ class WitnessNlp : public Ipopt::TNLP {
     if (!new_x && valid_) return true;
     z_ = Eigen::Map<const Eigen::VectorXd>(x, N_);
     u_ = Eigen::Map<const Eigen::VectorXd>(x + N_, nG_);
-    valid_ = gMatrixAndDerivatives(p_, k_, z_, G_, dG_) && G_.rows() == nG_;
+    valid_ = gMatrixAndDerivatives(p_, k_, L_, z_, G_, dG_) && G_.rows() == nG_;
     if (valid_) tip_ = tipPoint(p_.robot(), Eigen::VectorXd(z_.head(L_.n)));
     return valid_;
   }

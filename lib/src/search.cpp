@@ -19,14 +19,15 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 struct Objective {
   const BoundsProblem* p;
   QuantityKind k;
+  const VariableLayout* L;  // computed once: layoutOf runs the model's exact invariance checks
   double best = -std::numeric_limits<double>::infinity();
   Eigen::VectorXd arg;
   long evals = 0;
   double operator()(const std::vector<double>& x) {
     ++evals;
     const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
-    if (!inDomain(*p, k, z)) return -1e30;  // outside W x V x Pi
-    const double v = quantityAt(*p, k, z);
+    if (!inDomain(*p, *L, z)) return -1e30;  // outside W x V x Pi
+    const double v = quantityAt(*p, k, *L, z);
     if (!std::isfinite(v)) return 1e30;     // floating-point singular: the certifier decides
     if (v > best) {
       best = v;
@@ -53,6 +54,7 @@ QuantityResult globalSearch(const BoundsProblem& p, QuantityKind k, const Search
   Objective obj;
   obj.p = &p;
   obj.k = k;
+  obj.L = &L;
   auto local = [&](std::vector<double> x, double seconds) {
     if (seconds <= 0.0) return;
     nlopt::opt o(nlopt::LN_SBPLX, N);

@@ -109,8 +109,11 @@ struct QuantityResult {
 
 // Value of the quantity at one point z of its layout (double; +inf where alpha_JI is singular).
 double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
+// The same for a layout computed once (layoutOf(p, k)): for callers that evaluate many points.
+double quantityAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z);
 // Is z in W x V x Pi (floating-point test, as for witnesses)?
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
+bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z);
 // The initial box of z: joint limits, [-s, s]^n for the speeds, the uncertainty box.
 VecX<Interval> domainBox(const BoundsProblem& p, QuantityKind k);
 // Rigorous upper bound of the quantity over the points of a box of z that lie in W x V x Pi.
@@ -128,6 +131,8 @@ double upperOverBox(const BoundsProblem& p, QuantityKind k, const VecX<Interval>
 // false when the layout has more than kMaxDual variables or G cannot be formed at z.
 bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z, Eigen::MatrixXd& G,
                            std::vector<Eigen::MatrixXd>& dG);
+bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z,
+                           Eigen::MatrixXd& G, std::vector<Eigen::MatrixXd>& dG);
 
 // Which joints move the tip's position (and so can decide whether a configuration is in W):
 // false for a revolute joint whose axis goes through the tip whatever the later joints do
