@@ -382,6 +382,7 @@ template <class S>
 BiasCoefficients<S> biasCoefficientsLocal(const RobotModel& m, const VecX<S>& q, const Eigen::Vector3d& gravity,
                                           const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
+  if (n == 0) return detail::emptyCoefficients<S>(0);
   std::vector<RelFrame<S>> step(n);
   for (int k = 0; k < n; ++k) step[k] = jointStep<S>(m.joints[k], q(k));
   const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
@@ -418,9 +419,10 @@ template <class S>
 BiasCoefficients<S> biasCoefficients(const RobotModel& m, const ChainFrames<S>& f, const Eigen::Vector3d& gravity,
                                      const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
+  BiasCoefficients<S> out = detail::emptyCoefficients<S>(n);
+  if (n == 0) return out;
   std::vector<Vec6<S>> Sv(n);
   for (int i = 0; i < n; ++i) Sv[i] = motionSubspace(m, f, i);
-  BiasCoefficients<S> out = detail::emptyCoefficients<S>(n);
   Vec3<S> ag;
   for (int r = 0; r < 3; ++r) ag(r) = S(-gravity(r));
   BodyParams<S> comp = transformParams(bodies[n - 1], f.R[n - 1], f.p[n - 1]);
