@@ -354,19 +354,11 @@ namespace {
 // 3- to 7-joint arms. The composite of bodies k >= j is carried inwards joint by joint; joints
 // i < j are reached by the relative transform body i -> body j, inverted.
 template <class S>
-MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector<BodyParams<S>>& bodies) {
+MatX<S> massMatrixLocal(const RobotModel& m, const std::vector<RelFrame<S>>& step, const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
-  std::vector<RelFrame<S>> step(n);  // step[k]: body k in body k-1's coordinates (k >= 1)
-  for (int k = 1; k < n; ++k) step[k] = jointStep<S>(m.joints[k], q(k));
+  const std::vector<BodyParams<S>> comp = compositeInwards(step, bodies);  // bodies j..n-1 in body j's frame
   const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
-  const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
-  // composite inertia of bodies j..n-1 in body j's frame, from the last body inwards: one
-  // transform per joint (transformParams of the composite through step[j + 1]). The direct form,
-  // every body k moved to frame j through the product of the steps between, costs n^2 / 2
-  // transforms and is wider: measured 7 % on the PUMA's and the Panda's entries and derivatives.
-  std::vector<BodyParams<S>> comp(n);
-  comp[n - 1] = bodies[n - 1];
-  for (int j = n - 2; j >= 0; --j) comp[j] = addParams(bodies[j], transformParams(comp[j + 1], step[j + 1].R, step[j + 1].p));
+  std::vector<Vec3<S>> z(n), o(n);
   MatX<S> M(n, n);
   for (int j = 0; j < n; ++j) {
     const Mat3<S> H = detail::skew(comp[j].h);  // [[I_O, [h]x], [[h]x^T, m 1]], already in body j's frame
@@ -375,44 +367,20 @@ MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector
     Ic.template topRightCorner<3, 3>() = H;
     Ic.template bottomLeftCorner<3, 3>() = Mat3<S>(H.transpose());
     Ic.template bottomRightCorner<3, 3>() = I3 * comp[j].m;
-    // motion subspaces of joints i <= j in body j's frame
-    auto subspace = [&](int i, const Vec3<S>& z, const Vec3<S>& o) {
-      Vec6<S> sv;
-      if (m.joints[i].kind == JointKind::Revolute) {
-        sv.template head<3>() = z;
-        sv.template tail<3>() = detail::cross(o, z);
-      } else {
-        sv.template head<3>() = zero;
-        sv.template tail<3>() = z;
-      }
-      return sv;
-    };
-    const Vec6<S> Sj = subspace(j, detail::cast3<S>(m.joints[j].axis), zero);
+    axesInFrame(m, step, j, z, o);  // joints i <= j in body j's frame
+    const Vec6<S> Sj = detail::motionVector(m.joints[j].kind, z[j], o[j]);
     const Vec6<S> F = Ic * Sj;
-    auto dot6 = [](const Vec6<S>& a, const Vec6<S>& b) {
-      S v = a(0) * b(0);
-      for (int r = 1; r < 6; ++r) v = v + a(r) * b(r);
-      return v;
-    };
-    M(j, j) = dot6(Sj, F);
-    // body i's frame in body j's coordinates, for i = j-1 down to 0: (Rb, pb)
-    Mat3<S> Rb = I3;  // body j -> body i rotation, accumulated: coordinates of j in i
-    Vec3<S> pb = zero;
+    M(j, j) = detail::dot6(Sj, F);
     for (int i = j - 1; i >= 0; --i) {
-      // T(i -> j) = step[i+1] * T(i+1 -> j)
-      pb = step[i + 1].p + detail::mul(step[i + 1].R, pb);
-      Rb = detail::mul(step[i + 1].R, Rb);
-      const Mat3<S> RbT = Rb.transpose();
-      const Vec3<S> zi = detail::mul(RbT, detail::cast3<S>(m.joints[i].axis));
-      const Vec3<S> oi = -detail::mul(RbT, pb);
-      // a prismatic joint i: its axis in body i is R_origin-free here? its motion is along
-      // R_origin_i axis_i in body i-1, which is axis_i in body i (no rotation about it)
-      const Vec6<S> Si = subspace(i, zi, oi);
-      M(i, j) = dot6(Si, F);
+      M(i, j) = detail::dot6(detail::motionVector(m.joints[i].kind, z[i], o[i]), F);
       M(j, i) = M(i, j);
     }
   }
   return M;
+}
+template <class S>
+MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector<BodyParams<S>>& bodies) {
+  return massMatrixLocal(m, jointSteps(m, q, 1), bodies);  // M never needs body 0 in the base
 }
 
 // The task Jacobian with both row blocks [v; w] expressed in the frame of body k instead of the
@@ -437,13 +405,11 @@ int localJacobianFrame(const RobotModel& m) {
 }
 template <class S> MatX<S> taskJacobianLocal(const RobotModel& m, const VecX<S>& q, int k) {
   const int n = m.dof();
-  std::vector<RelFrame<S>> step(n);  // step[j]: body j in body j-1's coordinates (j >= 1)
-  for (int j = 1; j < n; ++j) step[j] = jointStep<S>(m.joints[j], q(j));
+  const std::vector<RelFrame<S>> step = jointSteps(m, q, 1);
   const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
   const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
   std::vector<Vec3<S>> z(n), o(n);  // joint axes and origins in body k's frame
-  z[k] = detail::cast3<S>(m.joints[k].axis);
-  o[k] = zero;
+  axesInFrame(m, step, k, z, o);  // joints i <= k
   Mat3<S> R = I3;  // body j in body k's coordinates, j > k
   Vec3<S> p = zero;
   for (int j = k + 1; j < n; ++j) {
@@ -453,15 +419,6 @@ template <class S> MatX<S> taskJacobianLocal(const RobotModel& m, const VecX<S>&
     o[j] = p;
   }
   const Vec3<S> tip = p + detail::mul(R, detail::cast3<S>(m.p_tip));
-  Mat3<S> Rb = I3;  // body k in body i's coordinates, i < k
-  Vec3<S> pb = zero;
-  for (int i = k - 1; i >= 0; --i) {
-    pb = step[i + 1].p + detail::mul(step[i + 1].R, pb);
-    Rb = detail::mul(step[i + 1].R, Rb);
-    const Mat3<S> RbT = Rb.transpose();
-    z[i] = detail::mul(RbT, detail::cast3<S>(m.joints[i].axis));
-    o[i] = -detail::mul(RbT, pb);
-  }
   MatX<S> Jt(static_cast<Eigen::Index>(m.task_rows.size()), n);
   for (int i = 0; i < n; ++i) {
     Vec3<S> v = z[i], w = zero;  // prismatic: [axis; 0]
@@ -482,22 +439,21 @@ template <class S> MatX<S> taskJacobianLocal(const RobotModel& m, const VecX<S>&
 // arithmetic, with the axes carrying fewer joints' uncertainty (as taskJacobianLocal).
 template <class S> VecX<S> tipPositionLocal(const RobotModel& m, const VecX<S>& q, int k) {
   const int n = m.dof();
+  const std::vector<RelFrame<S>> step = jointSteps(m, q);
   const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
   const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
   Mat3<S> R = I3;  // body j in body k's coordinates, j > k
   Vec3<S> p = zero;
   for (int j = k + 1; j < n; ++j) {
-    const RelFrame<S> st = jointStep<S>(m.joints[j], q(j));
-    p = p + detail::mul(R, st.p);
-    R = detail::mul(R, st.R);
+    p = p + detail::mul(R, step[j].p);
+    R = detail::mul(R, step[j].R);
   }
   const Vec3<S> tip = p + detail::mul(R, detail::cast3<S>(m.p_tip));
   Mat3<S> Rb = I3;  // body k in the base's coordinates
   Vec3<S> pb = zero;
   for (int i = k; i >= 0; --i) {
-    const RelFrame<S> st = jointStep<S>(m.joints[i], q(i));
-    pb = st.p + detail::mul(st.R, pb);
-    Rb = detail::mul(st.R, Rb);
+    pb = step[i].p + detail::mul(step[i].R, pb);
+    Rb = detail::mul(step[i].R, Rb);
   }
   const Vec3<S> base = -detail::mul(Mat3<S>(Rb.transpose()), pb);  // the base origin in body k's frame
   VecX<S> v(3);
@@ -563,10 +519,9 @@ VecX<S> deltaBias(const BoundsProblem& p, const VariableLayout& L, VecX<S> q, co
   const RobotModel& m = p.robot();
   zeroInvariantAngles(L, q);
   const Eigen::Vector3d g = with_gravity ? m.gravity : Eigen::Vector3d(Eigen::Vector3d::Zero());
-  const std::vector<BodyParams<S>> d = differenceBodies<S>(p, pi);
   ChainFrames<S> F = forwardKinematics<S>(m, q);
   shiftToMassCentreJoint(m, F);  // exact in real arithmetic: C does not depend on the origin
-  return biasForces(m, F, qd, g, d);
+  return biasForces(m, F, qd, g, differenceBodies<S>(p, pi));
 }
 
 // The coefficients of C-bar - C_pi without friction as a quadratic form in theta_dot plus
@@ -574,16 +529,25 @@ VecX<S> deltaBias(const BoundsProblem& p, const VariableLayout& L, VecX<S> q, co
 // intervals: the intersection of the body-frame and the base-frame (shifted) forms. A
 // development probe (not in the repo) over 20 random boxes of half-width 0.02-0.3 on the PUMA,
 // the Panda and elbow3 measured them 2-3x narrower than the bias forces at unit speeds and their
-// differences, which this replaces in alpha_dC's enclosure, at a fifth of the cost.
-template <class S>
-BiasCoefficients<S> deltaBiasCoefficients(const BoundsProblem& p, const VariableLayout& L, VecX<S> q, const VecX<S>& pi) {
+// differences, which this replaces in alpha_dC's enclosure, at a fifth of the cost. The
+// kinematics depend on theta only, so a box computes them once for all its parameter vertices.
+template <class S> struct DcKinematics {
+  std::vector<RelFrame<S>> step;  // for the body-frame form
+  ChainFrames<S> F;               // for the base-frame form, shifted (shiftToMassCentreJoint)
+};
+template <class S> DcKinematics<S> dcKinematics(const BoundsProblem& p, const VariableLayout& L, VecX<S> q) {
   const RobotModel& m = p.robot();
   zeroInvariantAngles(L, q);
+  DcKinematics<S> k{jointSteps(m, q), forwardKinematics<S>(m, q)};
+  shiftToMassCentreJoint(m, k.F);
+  return k;
+}
+template <class S>
+BiasCoefficients<S> deltaBiasCoefficients(const BoundsProblem& p, const DcKinematics<S>& kin, const VecX<S>& pi) {
+  const RobotModel& m = p.robot();
   const std::vector<BodyParams<S>> d = differenceBodies<S>(p, pi);
-  BiasCoefficients<S> c = biasCoefficientsLocal<S>(m, q, m.gravity, d);
-  ChainFrames<S> F = forwardKinematics<S>(m, q);
-  shiftToMassCentreJoint(m, F);
-  const BiasCoefficients<S> b = biasCoefficients<S>(m, F, m.gravity, d);
+  BiasCoefficients<S> c = biasCoefficientsLocal<S>(m, kin.step, m.gravity, d);
+  const BiasCoefficients<S> b = biasCoefficients<S>(m, kin.F, m.gravity, d);
   for (Eigen::Index j = 0; j < c.g.size(); ++j) c.g(j) = meet(c.g(j), b.g(j));
   for (size_t k = 0; k < c.c.size(); ++k)
     for (Eigen::Index j = 0; j < c.g.size(); ++j) c.c[k](j) = meet(c.c[k](j), b.c[k](j));
@@ -647,8 +611,9 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
     }
     case QuantityKind::AlphaM1: {  // X = M_pi^-1 M-bar - I,  (8)
       // M_pi^-1 M-bar - I = M_pi^-1 (M-bar - M_pi)
-      return gram(solvePreconditioned<S>(massMatrixLocal(m, q, actualBodies()),
-                                         massMatrixLocal(m, q, differenceBodies<S>(p, VecX<S>(z.tail(L.np))))));
+      const std::vector<RelFrame<S>> step = jointSteps(m, q, 1);
+      return gram(solvePreconditioned<S>(massMatrixLocal(m, step, actualBodies()),
+                                         massMatrixLocal(m, step, differenceBodies<S>(p, VecX<S>(z.tail(L.np))))));
     }
     case QuantityKind::AlphaDC: break;  // above
   }
@@ -1284,6 +1249,9 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   for (int s = 0; s < ns; ++s)
     if (th[s] < n) qb(th[s]) = IDual::variable(box(th[s]), s, ns);
   const std::vector<ActiveConstraint> active = activeConstraints(p, L, box, th, qb);
+  // the kinematics at the centre and over the box, shared by the vertices below
+  const DcKinematics<Interval> Kc = dcKinematics<Interval>(p, L, VecX<Interval>(ct.C.head(n)));
+  const DcKinematics<IDual> Kd = dcKinematics<IDual>(p, L, qb);
   // expansions, one per vertex of the body parameters
   std::vector<DcExpansion> X;
   std::vector<VecX<Interval>> bodyPi;
@@ -1291,7 +1259,6 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     const VecX<Interval> pib = VecX<Interval>(vertexOf(box, bodyV, bm).tail(L.np));
     bodyPi.push_back(pib);
     DcExpansion E;
-    const VecX<Interval> qc = ct.C.head(n);
     VecX<IDual> pid(L.np);  // the parameters over the box, the slot ones as dual variables
     VecX<Interval> pic = pib;  // and at the centre
     for (int i = 0; i < L.np; ++i) pid(i) = IDual(pib(i));
@@ -1316,8 +1283,8 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         cb(j) = meet(mv, over(j).v);
       }
     };
-    const BiasCoefficients<Interval> Cc = deltaBiasCoefficients<Interval>(p, L, qc, pic);
-    const BiasCoefficients<IDual> Cd = deltaBiasCoefficients<IDual>(p, L, qb, pid);
+    const BiasCoefficients<Interval> Cc = deltaBiasCoefficients<Interval>(p, Kc, pic);
+    const BiasCoefficients<IDual> Cd = deltaBiasCoefficients<IDual>(p, Kd, pid);
     fill(Cc.g, Cd.g, E.g, E.gbox, E.dg);
     E.c.resize(np);
     E.cbox.resize(np);
@@ -1583,17 +1550,14 @@ double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLay
 // sigma_max(M-bar - M_pi) over the box (first order; at the vertices of the parameter box
 // when the model is affine in pi there, sigma_max of an affine matrix being convex)
 double sigmaMaxDeltaM(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
-  const std::vector<int> V = vertexDims(p, QuantityKind::AlphaM2, L, box);  // M1's layout is M2's
-  const std::vector<BodyParams<Interval>> nom = nominalBodies<Interval>(p.robot());
+  const std::vector<int> V = vertexDims(p, QuantityKind::AlphaM2, L, box);  // M1's layout is M2's; parameters only
+  VecX<Interval> q = box.head(L.n);
+  zeroInvariantAngles(L, q);
+  const std::vector<RelFrame<Interval>> step = jointSteps(p.robot(), q, 1);
   double smax = -kInf;
   for (unsigned mask = 0; mask < (1u << V.size()); ++mask) {
-    const VecX<Interval> z = vertexOf(box, V, mask);
-    VecX<Interval> q = z.head(L.n);
-    zeroInvariantAngles(L, q);
-    const std::vector<BodyParams<Interval>> act = p.uncertainty->bodies<Interval>(p.robot(), VecX<Interval>(z.tail(L.np)));
-    std::vector<BodyParams<Interval>> diff = nom;
-    for (size_t i = 0; i < diff.size(); ++i) diff[i] = {nom[i].m - act[i].m, nom[i].h - act[i].h, nom[i].I_O - act[i].I_O};
-    smax = std::max(smax, sigmaMaxBracket(massMatrixLocal(p.robot(), q, diff)).hi());
+    const VecX<Interval> pi = vertexOf(box, V, mask).tail(L.np);
+    smax = std::max(smax, sigmaMaxBracket(massMatrixLocal(p.robot(), step, differenceBodies<Interval>(p, pi))).hi());
   }
   return smax;
 }
@@ -1612,13 +1576,15 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
   const VecX<IDual> Z = dualsOver(box, slots);
   VecX<IDual> qd = Z.head(L.n);
   zeroInvariantAngles(L, qd);
-  const SplitDual Mbar = splitDual(massMatrixLocal(m, qd, nominalBodies<IDual>(m)), slots);
-  const SplitDual Mpi = splitDual(massMatrixLocal(m, qd, p.uncertainty->bodies<IDual>(m, VecX<IDual>(Z.tail(L.np)))), slots);
+  const std::vector<RelFrame<IDual>> step_d = jointSteps(m, qd, 1);
+  const SplitDual Mbar = splitDual(massMatrixLocal(m, step_d, nominalBodies<IDual>(m)), slots);
+  const SplitDual Mpi = splitDual(massMatrixLocal(m, step_d, p.uncertainty->bodies<IDual>(m, VecX<IDual>(Z.tail(L.np)))), slots);
   const Centred ct = centredOffsets(box);
   VecX<Interval> qc = ct.C.head(L.n);
   zeroInvariantAngles(L, qc);
-  const IMatrix Mbar_c = massMatrixLocal(m, qc, nominalBodies<Interval>(m));
-  const IMatrix Mpi_c = massMatrixLocal(m, qc, p.uncertainty->bodies<Interval>(m, VecX<Interval>(ct.C.tail(L.np))));
+  const std::vector<RelFrame<Interval>> step_c = jointSteps(m, qc, 1);
+  const IMatrix Mbar_c = massMatrixLocal(m, step_c, nominalBodies<Interval>(m));
+  const IMatrix Mpi_c = massMatrixLocal(m, step_c, p.uncertainty->bodies<Interval>(m, VecX<Interval>(ct.C.tail(L.np))));
   const IMatrix W = solvePreconditioned<Interval>(Mpi_c, Mbar_c);  // throws if M_pi(c) is not proved regular
   const Eigen::Index n = W.rows();
   IMatrix Xc = W;

@@ -234,26 +234,32 @@ template <class S> MatX<S> massMatrix(const RobotModel& m, const ChainFrames<S>&
   return massMatrix(m, f, nominalBodies<S>(m));
 }
 
+namespace detail {
+template <class S> Vec6<S> crossMotion(const Vec6<S>& V, const Vec6<S>& X) {  // V x X (motion)
+  const Vec3<S> w = V.template head<3>(), v = V.template tail<3>(), a = X.template head<3>(), b = X.template tail<3>();
+  Vec6<S> r;
+  r.template head<3>() = cross(w, a);
+  r.template tail<3>() = cross(v, a) + cross(w, b);
+  return r;
+}
+template <class S> Vec6<S> crossForce(const Vec6<S>& V, const Vec6<S>& F) {  // V x* F (force)
+  const Vec3<S> w = V.template head<3>(), v = V.template tail<3>(), a = F.template head<3>(), b = F.template tail<3>();
+  Vec6<S> r;
+  r.template head<3>() = cross(w, a) + cross(v, b);
+  r.template tail<3>() = cross(w, b);
+  return r;
+}
+template <class S> S dot6(const Vec6<S>& a, const Vec6<S>& b) {  // left to right, as written out
+  S v = a(0) * b(0);
+  for (int r = 1; r < 6; ++r) v = v + a(r) * b(r);
+  return v;
+}
+}  // namespace detail
+
 template <class S>
 VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& qd, const Eigen::Vector3d& gravity,
                    const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
-  auto crm = [](const Vec6<S>& V, const Vec6<S>& X) {  // V x X (motion)
-    const Vec3<S> w = V.template head<3>(), v = V.template tail<3>();
-    const Vec3<S> a = X.template head<3>(), b = X.template tail<3>();
-    Vec6<S> r;
-    r.template head<3>() = detail::cross(w, a);
-    r.template tail<3>() = detail::cross(v, a) + detail::cross(w, b);
-    return r;
-  };
-  auto crf = [](const Vec6<S>& V, const Vec6<S>& F) {  // V x* F (force)
-    const Vec3<S> w = V.template head<3>(), v = V.template tail<3>();
-    const Vec3<S> a = F.template head<3>(), b = F.template tail<3>();
-    Vec6<S> r;
-    r.template head<3>() = detail::cross(w, a) + detail::cross(v, b);
-    r.template tail<3>() = detail::cross(w, b);
-    return r;
-  };
   std::vector<Vec6<S>> Sv(n), Fv(n);
   Vec6<S> V, A;
   for (int r = 0; r < 6; ++r) V(r) = S(0.0);
@@ -262,17 +268,15 @@ VecX<S> biasForces(const RobotModel& m, const ChainFrames<S>& f, const VecX<S>& 
   for (int i = 0; i < n; ++i) {
     Sv[i] = motionSubspace(m, f, i);
     V = V + Sv[i] * qd(i);
-    A = A + crm(V, Vec6<S>(Sv[i] * qd(i)));
+    A = A + detail::crossMotion(V, Vec6<S>(Sv[i] * qd(i)));
     const Mat6<S> I = spatialInertia(bodies[i], f.R[i], f.p[i]);
-    Fv[i] = I * A + crf(V, Vec6<S>(I * V));
+    Fv[i] = I * A + detail::crossForce(V, Vec6<S>(I * V));
   }
   VecX<S> tau(n);
   Vec6<S> Fc = Fv[n - 1];
   for (int i = n - 1; i >= 0; --i) {
     if (i < n - 1) Fc = Fc + Fv[i];
-    S t = Sv[i](0) * Fc(0);
-    for (int r = 1; r < 6; ++r) t = t + Sv[i](r) * Fc(r);
-    tau(i) = t;
+    tau(i) = detail::dot6(Sv[i], Fc);
   }
   return tau;
 }
@@ -301,6 +305,62 @@ RelFrame<S> jointStep(const ChainJoint& jt, const S& q) {  // body k-1 -> body k
   }
   return f;
 }
+// step[k] = jointStep(joint k, q(k)) for k >= first: body k in body k-1's coordinates (the
+// earlier entries are left unset, for algorithms that never leave body 0).
+template <class S> std::vector<RelFrame<S>> jointSteps(const RobotModel& m, const VecX<S>& q, int first = 0) {
+  std::vector<RelFrame<S>> step(static_cast<size_t>(m.dof()));
+  for (int k = first; k < m.dof(); ++k) step[k] = jointStep<S>(m.joints[k], q(k));
+  return step;
+}
+// The composite of bodies k..n-1 in body k's frame, carried inwards one joint at a time (one
+// transform of the composite per joint). Moving each body to frame k through the product of the
+// steps between costs n^2 / 2 transforms and was measured 7 % wider on the PUMA's and the
+// Panda's mass matrices (docs/bounds.md).
+template <class S>
+std::vector<BodyParams<S>> compositeInwards(const std::vector<RelFrame<S>>& step, const std::vector<BodyParams<S>>& bodies) {
+  const int n = static_cast<int>(bodies.size());
+  std::vector<BodyParams<S>> comp(bodies.size());
+  if (n == 0) return comp;
+  comp[n - 1] = bodies[n - 1];
+  for (int k = n - 2; k >= 0; --k) comp[k] = addParams(bodies[k], transformParams(comp[k + 1], step[k + 1].R, step[k + 1].p));
+  return comp;
+}
+// The axes z[i] and origins o[i] of joints i <= k in body k's frame: joint k's own axis at the
+// origin, then the steps walked inwards (body k in body i's coordinates, inverted). z and o must
+// hold at least k + 1 entries.
+template <class S>
+void axesInFrame(const RobotModel& m, const std::vector<RelFrame<S>>& step, int k, std::vector<Vec3<S>>& z,
+                 std::vector<Vec3<S>>& o) {
+  const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
+  const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+  z[k] = detail::cast3<S>(m.joints[k].axis);
+  o[k] = zero;
+  Mat3<S> Rb = I3;  // body k in body i's coordinates
+  Vec3<S> pb = zero;
+  for (int i = k - 1; i >= 0; --i) {  // T(i -> k) = step[i+1] * T(i+1 -> k)
+    pb = step[i + 1].p + detail::mul(step[i + 1].R, pb);
+    Rb = detail::mul(step[i + 1].R, Rb);
+    const Mat3<S> RbT = Rb.transpose();
+    z[i] = detail::mul(RbT, detail::cast3<S>(m.joints[i].axis));
+    o[i] = -detail::mul(RbT, pb);
+  }
+}
+namespace detail {
+// A joint's motion subspace from its axis z and origin o in some frame: [z; o x z] if revolute,
+// [0; z] if prismatic.
+template <class S> Vec6<S> motionVector(JointKind kind, const Vec3<S>& z, const Vec3<S>& o) {
+  Vec6<S> s;
+  if (kind == JointKind::Revolute) {
+    s.template head<3>() = z;
+    s.template tail<3>() = cross(o, z);
+  } else {
+    s.template head<3>() = cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+    s.template tail<3>() = z;
+  }
+  return s;
+}
+}  // namespace detail
+
 // The bias forces as a quadratic form in theta_dot plus gravity's part,
 //   C(theta, theta_dot) = sum_{a <= b} theta_dot_a theta_dot_b c_ab(theta) + g(theta),
 // each coefficient directly (no differences of bias forces at unit speeds). With S_i joint i's
@@ -330,25 +390,6 @@ void biasCoefficientsAt(int n, int k, const std::vector<Vec6<S>>& Sv, const Body
     r.template tail<3>() = v * comp.m - cross(comp.h, w);
     return r;
   };
-  auto crossMotion = [](const Vec6<S>& V, const Vec6<S>& X) {
-    Vec6<S> r;
-    const Vec3<S> w = V.template head<3>(), v = V.template tail<3>(), a = X.template head<3>(), b = X.template tail<3>();
-    r.template head<3>() = cross(w, a);
-    r.template tail<3>() = cross(v, a) + cross(w, b);
-    return r;
-  };
-  auto crossForce = [](const Vec6<S>& V, const Vec6<S>& F) {
-    Vec6<S> r;
-    const Vec3<S> w = V.template head<3>(), v = V.template tail<3>(), a = F.template head<3>(), b = F.template tail<3>();
-    r.template head<3>() = cross(w, a) + cross(v, b);
-    r.template tail<3>() = cross(w, b);
-    return r;
-  };
-  auto dot6 = [](const Vec6<S>& a, const Vec6<S>& b) {
-    S v = a(0) * b(0);
-    for (int r = 1; r < 6; ++r) v = v + a(r) * b(r);
-    return v;
-  };
   std::vector<Vec6<S>> P(static_cast<size_t>(k + 1));
   for (int i = 0; i <= k; ++i) P[i] = inertiaTimes(Sv[i]);
   Vec6<S> A;
@@ -377,41 +418,30 @@ template <class S> BiasCoefficients<S> emptyCoefficients(int n) {
 }
 }  // namespace detail
 
-// In body frames (term by term in the outermost joint's frame).
+// In body frames (term by term in the outermost joint's frame), from the joint steps.
 template <class S>
-BiasCoefficients<S> biasCoefficientsLocal(const RobotModel& m, const VecX<S>& q, const Eigen::Vector3d& gravity,
-                                          const std::vector<BodyParams<S>>& bodies) {
+BiasCoefficients<S> biasCoefficientsLocal(const RobotModel& m, const std::vector<RelFrame<S>>& step,
+                                          const Eigen::Vector3d& gravity, const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
   if (n == 0) return detail::emptyCoefficients<S>(0);
-  std::vector<RelFrame<S>> step(n);
-  for (int k = 0; k < n; ++k) step[k] = jointStep<S>(m.joints[k], q(k));
-  const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
-  const Vec3<S> zero = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
-  std::vector<BodyParams<S>> comp(n);  // composite of bodies k..n-1 in body k's frame
-  comp[n - 1] = bodies[n - 1];
-  for (int k = n - 2; k >= 0; --k) comp[k] = addParams(bodies[k], transformParams(comp[k + 1], step[k + 1].R, step[k + 1].p));
+  const std::vector<BodyParams<S>> comp = compositeInwards(step, bodies);
   BiasCoefficients<S> out = detail::emptyCoefficients<S>(n);
   Vec3<S> ag;  // -gravity in body k's frame
   for (int r = 0; r < 3; ++r) ag(r) = S(-gravity(r));
   std::vector<Vec6<S>> Sv(n);
+  std::vector<Vec3<S>> z(n), o(n);
   for (int k = 0; k < n; ++k) {
     ag = detail::mul(Mat3<S>(step[k].R.transpose()), ag);
-    Mat3<S> Rb = I3;  // body k in body i's coordinates
-    Vec3<S> pb = zero;
-    for (int i = k; i >= 0; --i) {  // motion subspaces of joints i <= k in body k's frame
-      if (i < k) {
-        pb = step[i + 1].p + detail::mul(step[i + 1].R, pb);
-        Rb = detail::mul(step[i + 1].R, Rb);
-      }
-      const Mat3<S> RbT = Rb.transpose();
-      const Vec3<S> z = detail::mul(RbT, detail::cast3<S>(m.joints[i].axis));
-      const bool rev = m.joints[i].kind == JointKind::Revolute;
-      Sv[i].template head<3>() = rev ? z : zero;
-      Sv[i].template tail<3>() = rev ? Vec3<S>(detail::cross(Vec3<S>(-detail::mul(RbT, pb)), z)) : z;  // origin x axis
-    }
+    axesInFrame(m, step, k, z, o);  // motion subspaces of joints i <= k in body k's frame
+    for (int i = 0; i <= k; ++i) Sv[i] = detail::motionVector(m.joints[i].kind, z[i], o[i]);
     detail::biasCoefficientsAt(n, k, Sv, comp[k], ag, out);
   }
   return out;
+}
+template <class S>
+BiasCoefficients<S> biasCoefficientsLocal(const RobotModel& m, const VecX<S>& q, const Eigen::Vector3d& gravity,
+                                          const std::vector<BodyParams<S>>& bodies) {
+  return biasCoefficientsLocal(m, jointSteps(m, q), gravity, bodies);
 }
 
 // In the base frame, from given frames (spatial quantities about the frames' origin).
