@@ -512,34 +512,32 @@ TEST_CASE("alpha_dC is convex in each mass: the norm of C-bar - C_pi is largest 
                            "uncertainty: {links: {upper_arm: {mass: [1.0, 3.0], com_offset: [[-0.05, 0.05], 0, 0]}, "
                            "forearm: {mass: [1.5, 2.5], inertia: {ixx: [0.01, 0.02], iyy: 0.02, izz: 0.01, ixy: 0, ixz: 0, iyz: 0}}}, "
                            "payload: {link: tool, mass: [0.0, 0.5], com: [[-0.02, 0.02], 0, [0.0, 0.05]]}}\n";
-  const Setup custom(writeProblem("cstab-test-dc-masses.yaml", "elbow3.urdf", rest));
+  const Setup s(writeProblem("cstab-test-dc-masses.yaml", "elbow3.urdf", rest));
   int masses = 0, checked = 0, above = 0;
-  for (const Setup* s : {&custom}) {
-    const VecX<Interval> D = domainBox(s->bp, QuantityKind::AlphaDC);
-    const VariableLayout L = layoutOf(s->bp, QuantityKind::AlphaDC);
-    std::mt19937 rng(29);
-    for (int i = 0; i < L.np; ++i) {
-      if (!s->u.isMass(i)) continue;
-      ++masses;
-      const int zi = L.n + L.nv + i;
-      for (int t = 0; t < 200; ++t) {
-        Eigen::VectorXd z(D.size());
-        for (int j = 0; j < D.size(); ++j) z(j) = std::uniform_real_distribution<double>(D(j).lo(), D(j).hi())(rng);
-        z.segment(L.n, L.nv) *= 1.0 / std::sqrt(static_cast<double>(L.nv));  // inside the speed ball
-        z(zi) = D(zi).lo();
-        const double lo = quantityAt(s->bp, QuantityKind::AlphaDC, z);
-        z(zi) = D(zi).hi();
-        const double hi = quantityAt(s->bp, QuantityKind::AlphaDC, z);
-        for (double f : {0.1, 0.3, 0.5, 0.7, 0.9}) {
-          z(zi) = D(zi).lo() + f * (D(zi).hi() - D(zi).lo());
-          const double v = quantityAt(s->bp, QuantityKind::AlphaDC, z);
-          ++checked;
-          above += v > std::max(lo, hi) * (1.0 + 1e-12) + 1e-12;
-        }
+  const VecX<Interval> D = domainBox(s.bp, QuantityKind::AlphaDC);
+  const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaDC);
+  std::mt19937 rng(29);
+  for (int i = 0; i < L.np; ++i) {
+    if (!s.u.isMass(i)) continue;
+    ++masses;
+    const int zi = L.n + L.nv + i;
+    for (int t = 0; t < 200; ++t) {
+      Eigen::VectorXd z(D.size());
+      for (int j = 0; j < D.size(); ++j) z(j) = std::uniform_real_distribution<double>(D(j).lo(), D(j).hi())(rng);
+      z.segment(L.n, L.nv) *= 1.0 / std::sqrt(static_cast<double>(L.nv));  // inside the speed ball
+      z(zi) = D(zi).lo();
+      const double lo = quantityAt(s.bp, QuantityKind::AlphaDC, z);
+      z(zi) = D(zi).hi();
+      const double hi = quantityAt(s.bp, QuantityKind::AlphaDC, z);
+      for (double f : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+        z(zi) = D(zi).lo() + f * (D(zi).hi() - D(zi).lo());
+        const double v = quantityAt(s.bp, QuantityKind::AlphaDC, z);
+        ++checked;
+        above += v > std::max(lo, hi) * (1.0 + 1e-12) + 1e-12;
       }
     }
-    CHECK_FALSE(s->u.isMass(L.np - 1));  // the payload's centre of mass is not a mass
   }
+  CHECK_FALSE(s.u.isMass(L.np - 1));  // the payload's centre of mass is not a mass
   INFO(masses << " masses, " << checked << " interior points, " << above << " above both ends");
   CHECK(masses == 3);
   CHECK(above == 0);
