@@ -10,6 +10,7 @@
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -401,6 +402,74 @@ TEST_CASE("alpha_dC's enclosures hold around its worst case", "[bounds][soundnes
     }
   }
   CHECK(checked > 500);
+}
+
+TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the last axis: the enclosures hold",
+          "[bounds][soundness]") {
+  // The PUMA with its flange frame (the tip) moved off joint 6's axis: C-bar - C_pi still does not
+  // depend on theta_6 (the last body is symmetric), so alpha_dC drops it, but W's constraints,
+  // which its enclosures subtract with multipliers, do. Boxes around the worst case, theta_6 whole
+  // (it is never split), against random points of their part in W x V x Pi.
+  std::ifstream in(std::filesystem::current_path() / "data/robots/puma560.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string flange = "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>";
+  const size_t at = urdf.find(flange, urdf.find("<joint name=\"flange_joint\""));
+  REQUIRE(at != std::string::npos);
+  urdf.replace(at, flange.size(), "<origin xyz=\"0.15 0 0.05\" rpy=\"0 0 0\"/>");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  std::ofstream(dir / "cstab-test-puma-offtip.urdf") << urdf;
+  std::ofstream(dir / "cstab-test-puma-offtip.yaml")
+      << "robot: {urdf: " << (dir / "cstab-test-puma-offtip.urdf").string()
+      << ", base: base_link, tip: flange, task_space: [x, y, z, rx, ry, rz]}\n"
+         "workspace: {polygon: [[0.35, -0.15], [0.65, -0.15], [0.65, 0.15], [0.35, 0.15]], height: [0.0, 0.1], "
+         "max_joint_speed: 1.0}\n"
+         "uncertainty: {payload: {link: link6, mass: [0.0, 1.0], com: [0, 0, [0.0, 0.05]]}}\n";
+  const Setup s((dir / "cstab-test-puma-offtip.yaml").string());
+  const QuantityKind k = QuantityKind::AlphaDC;
+  const VariableLayout L = layoutOf(s.bp, k);
+  REQUIRE(L.drop_last);
+  REQUIRE(L.w_multipliers);
+  CertifyOptions opt;
+  opt.time_limit = 2;
+  opt.threads = 1;
+  const QuantityResult r = certifyQuantity(s.bp, k, opt);
+  const Eigen::VectorXd zw = witnessZ(r);
+  REQUIRE(inDomain(s.bp, k, zw));
+  const VecX<Interval> D = domainBox(s.bp, k);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  long checked = 0, above = 0;
+  double worst = 0.0;
+  for (int t = 0; t < 40; ++t) {
+    const double w = std::pow(10.0, -1.0 - 2.0 * u01(rng));
+    VecX<Interval> b = D;
+    for (int i = 0; i < L.n + L.nv; ++i) {
+      if (i == L.n - 1) continue;  // theta_6 whole
+      const double lo = zw(i) - w * u01(rng);
+      b(i) = Interval(std::max(D(i).lo(), lo), std::min(D(i).hi(), lo + w));
+    }
+    const double up = upperOverBox(s.bp, k, b);
+    for (int j = 0; j < 3000; ++j) {
+      // between the witness (on W's boundary, its speed on V's) and a random point of the box,
+      // mostly near the witness: few points of the box are in W, since theta_6 swings the tip
+      const double f = std::pow(u01(rng), 3.0);
+      Eigen::VectorXd z(L.size());
+      for (int i = 0; i < L.size(); ++i) z(i) = zw(i) + f * (b(i).lo() + b(i).width() * u01(rng) - zw(i));
+      for (int i = L.n + L.nv; i < L.size(); ++i) z(i) = u01(rng) < 0.5 ? b(i).lo() : b(i).hi();
+      const double sn = z.segment(L.n, L.nv).norm();  // onto the speed ball, if still in the box
+      if (sn > 1.0) z.segment(L.n, L.nv) /= sn;
+      bool in_box = true;
+      for (int i = L.n; i < L.n + L.nv; ++i) in_box = in_box && b(i).contains(z(i));
+      if (!in_box || !inDomain(s.bp, k, z)) continue;
+      ++checked;
+      const double v = quantityAt(s.bp, k, z);
+      worst = std::max(worst, v / up);
+      above += v > up;
+    }
+  }
+  INFO(checked << " points, largest value / upper " << worst);
+  CHECK(checked > 200);  // of 120 000: W's corner (x, y and z at their bounds) and V's sphere
+  CHECK(above == 0);
 }
 
 TEST_CASE("planar 2R, joint limits only: the brackets hold the closed forms", "[bounds][closed-form]") {

@@ -1144,8 +1144,12 @@ std::vector<ActiveConstraint> activeConstraints(const BoundsProblem& p, const Va
   if (!ic.radial && !ic.height) return out;
   const int n = L.n;
   const int ns = static_cast<int>(th.size());
-  VecX<Interval> qc(n);
-  for (int i = 0; i < n; ++i) qc(i) = Interval(box(i).mid());
+  // h at the centre in the slot angles only: the others keep their range (theta_n where the
+  // quantity drops it, although W's constraints move with it when the tip is off its axis), so
+  // that h(z) lies in hc + sum over the slots of dh (z - c) for every z of the box
+  VecX<Interval> qc = box.head(n);
+  for (int i : th)
+    if (i < n) qc(i) = Interval(box(i).mid());
   qb(0) = IDual(0.0);  // invariant: see invariantConstraints
   qc(0) = Interval(0.0);
   const ChainFrames<IDual> Fb = forwardKinematics<IDual>(p.robot(), qb);
