@@ -368,6 +368,71 @@ TEST_CASE("W's theta_1-invariant constraints hold on W and match the polygon", "
   }
 }
 
+TEST_CASE("contracting a box by W's theta_1-invariant constraints keeps every configuration of W in it", "[bounds][domain]") {
+  // The branch-and-bound shrinks boxes on W's boundary (contractByInvariantW); a shrunk box must
+  // hold every configuration of W that the box held, and a box called empty none.
+  for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml"}) {
+    const Setup s(path);
+    VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM);
+    L.drop_first = true;
+    const InvariantConstraints ic = invariantConstraints(s.bp, L);
+    REQUIRE((ic.radial && ic.height));
+    const VecX<Interval> lim = s.w.limitBox();
+    const int n = static_cast<int>(lim.size());
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    // box centres where a constraint is active: bisection between a configuration of W and one
+    // that violates a constraint
+    auto meets = [&](const Eigen::VectorXd& q) {
+      const auto f = forwardKinematics<double>(s.m, q);
+      const double r2 = f.p_tip(ic.u) * f.p_tip(ic.u) + f.p_tip(ic.v) * f.p_tip(ic.v);
+      return r2 >= ic.rho2_min && r2 <= ic.rho2_max && f.p_tip(ic.z) >= ic.z_lo && f.p_tip(ic.z) <= ic.z_hi;
+    };
+    std::vector<Eigen::VectorXd> centres;
+    for (const Eigen::VectorXd& a : sampleW(s.w, 120, 13)) {
+      Eigen::VectorXd b(n);
+      do
+        for (int i = 0; i < n; ++i) b(i) = lim(i).lo() + (lim(i).hi() - lim(i).lo()) * u01(rng);
+      while (meets(b));
+      Eigen::VectorXd in = a, out = b;
+      for (int it = 0; it < 40; ++it) {
+        const Eigen::VectorXd mid = 0.5 * (in + out);
+        (meets(mid) ? in : out) = mid;
+      }
+      centres.push_back(in);
+    }
+    long kept = 0, lost = 0, shrunk = 0, emptied = 0;
+    for (size_t t = 0; t < centres.size(); ++t) {
+      const double h = std::pow(10.0, -2.0 + 1.5 * u01(rng));  // half-widths 0.01 to 0.3
+      VecX<Interval> box(n);
+      for (int i = 0; i < n; ++i) box(i) = Interval(std::max(lim(i).lo(), centres[t](i) - h), std::min(lim(i).hi(), centres[t](i) + h));
+      VecX<Interval> cut = box;
+      const bool nonempty = contractByInvariantW(s.bp, ic, n, cut);
+      emptied += !nonempty;
+      double ratio = 1.0;
+      for (int i = 0; i < n; ++i) {
+        CHECK(cut(i).lo() >= box(i).lo());
+        CHECK(cut(i).hi() <= box(i).hi());
+        if (box(i).width() > 0.0) ratio *= cut(i).width() / box(i).width();
+      }
+      shrunk += nonempty && ratio < 0.9;
+      for (int j = 0; j < 2000; ++j) {
+        Eigen::VectorXd q(n);
+        for (int i = 0; i < n; ++i) q(i) = box(i).lo() + box(i).width() * u01(rng);
+        if (!s.w.contains(q)) continue;
+        bool in = nonempty;
+        for (int i = 0; i < n && in; ++i) in = cut(i).contains(q(i));
+        (in ? kept : lost) += 1;
+      }
+    }
+    INFO(path << ": " << kept << " points of W kept, " << lost << " lost; " << shrunk << " boxes shrunk, " << emptied
+              << " emptied");
+    CHECK(lost == 0);
+    CHECK(kept > 10000);
+    CHECK(shrunk > 20);  // the contraction does something, so the check above can fail
+  }
+}
+
 // Around alpha_dC's worst case (a corner of W, on the speed sphere, where the enclosure's
 // multiplier bounds work hardest): small boxes hold the witness and random points of the domain
 TEST_CASE("alpha_dC's enclosures hold around its worst case", "[bounds][soundness]") {
@@ -429,18 +494,27 @@ TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the las
   const VariableLayout L = layoutOf(s.bp, k);
   REQUIRE(L.drop_last);
   REQUIRE(L.w_multipliers);
-  CertifyOptions opt;
-  opt.time_limit = 2;
-  opt.threads = 1;
-  const QuantityResult r = certifyQuantity(s.bp, k, opt);
-  const Eigen::VectorXd zw = witnessZ(r);
-  REQUIRE(inDomain(s.bp, k, zw));
+  // centres: the largest values among random points of the domain (configurations of W, speeds
+  // on the sphere, parameters at vertices), deterministic unlike a time-limited search
   const VecX<Interval> D = domainBox(s.bp, k);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> g01(0.0, 1.0);
+  std::vector<std::pair<double, Eigen::VectorXd>> pts;
+  for (const Eigen::VectorXd& q : sampleW(s.w, 400, 17)) {
+    Eigen::VectorXd z(L.size());
+    z.head(L.n) = q;
+    for (int i = L.n; i < L.n + L.nv; ++i) z(i) = g01(rng);
+    z.segment(L.n, L.nv) *= 0.9999 / z.segment(L.n, L.nv).norm();
+    for (int i = L.n + L.nv; i < L.size(); ++i) z(i) = u01(rng) < 0.5 ? D(i).lo() : D(i).hi();
+    if (inDomain(s.bp, k, z)) pts.emplace_back(quantityAt(s.bp, k, z), z);
+  }
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  REQUIRE(pts.size() >= 40);
   long checked = 0, above = 0;
   double worst = 0.0;
   for (int t = 0; t < 40; ++t) {
+    const Eigen::VectorXd& zw = pts[t].second;
     const double w = std::pow(10.0, -1.0 - 2.0 * u01(rng));
     VecX<Interval> b = D;
     for (int i = 0; i < L.n + L.nv; ++i) {
@@ -450,8 +524,8 @@ TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the las
     }
     const double up = upperOverBox(s.bp, k, b);
     for (int j = 0; j < 3000; ++j) {
-      // between the witness (on W's boundary, its speed on V's) and a random point of the box,
-      // mostly near the witness: few points of the box are in W, since theta_6 swings the tip
+      // between the centre (speed on V's sphere) and a random point of the box, mostly near the
+      // centre: few points of the box are in W, since theta_6 swings the tip
       const double f = std::pow(u01(rng), 3.0);
       Eigen::VectorXd z(L.size());
       for (int i = 0; i < L.size(); ++i) z(i) = zw(i) + f * (b(i).lo() + b(i).width() * u01(rng) - zw(i));
@@ -468,7 +542,7 @@ TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the las
     }
   }
   INFO(checked << " points, largest value / upper " << worst);
-  CHECK(checked > 200);  // of 120 000: W's corner (x, y and z at their bounds) and V's sphere
+  CHECK(checked > 20000);  // of 120 000
   CHECK(above == 0);
 }
 

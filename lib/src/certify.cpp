@@ -1107,6 +1107,90 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<
   return out;
 }
 
+}  // namespace
+
+namespace {
+// The tip's position in the base frame, from the tip inwards: p <- p_origin + R_origin Rot(axis,
+// q) p, the rotation applied to the vector (Rodrigues) rather than composed into frames. Exact in
+// real arithmetic like forwardKinematics' p_tip, at a third of its cost.
+template <class S> Vec3<S> tipPositionInwards(const RobotModel& m, const VecX<S>& q) {
+  Vec3<S> p = detail::cast3<S>(m.p_tip);
+  for (int k = m.dof() - 1; k >= 0; --k) {
+    const ChainJoint& j = m.joints[k];
+    const Vec3<S> a = detail::cast3<S>(j.axis);
+    Vec3<S> v;
+    if (j.kind == JointKind::Revolute) {
+      using std::cos;
+      using std::sin;
+      const Vec3<S> ap = detail::cross(a, p);
+      v = p + ap * sin(q(k)) + detail::cross(a, ap) * (S(1.0) - cos(q(k)));
+    } else {
+      v = p + a * q(k);
+    }
+    p = detail::mul(detail::cast3<S>(j.R_origin), v) + detail::cast3<S>(j.p_origin);
+  }
+  return p;
+}
+}  // namespace
+
+bool contractByInvariantW(const BoundsProblem& p, const InvariantConstraints& ic, int n, VecX<Interval>& box,
+                          bool* unresolved) {
+  if (unresolved) *unresolved = false;
+  if (!ic.radial && !ic.height) return true;
+  std::vector<int> th;  // dual slot -> angle: those of width > 0 (theta_1 excluded: g does not depend on it)
+  for (int i = 1; i < n; ++i)
+    if (box(i).lo() != box(i).hi()) th.push_back(i);
+  const int ns = static_cast<int>(th.size());
+  if (ns == 0 || ns > kMaxDual) {
+    if (unresolved) *unresolved = true;  // not examined
+    return true;
+  }
+  VecX<IDual> qb(n);
+  VecX<Interval> qc(n);
+  std::vector<double> c(ns);
+  for (int i = 0; i < n; ++i) {
+    qb(i) = IDual(box(i));
+    qc(i) = box(i);
+  }
+  qb(0) = IDual(0.0);  // invariant: see invariantConstraints
+  qc(0) = Interval(0.0);
+  for (int s = 0; s < ns; ++s) {
+    c[s] = box(th[s]).mid();
+    qb(th[s]) = IDual::variable(box(th[s]), s, ns);
+    qc(th[s]) = Interval(c[s]);
+  }
+  const Vec3<IDual> xb = tipPositionInwards<IDual>(p.robot(), qb);
+  const Vec3<Interval> xc = tipPositionInwards<Interval>(p.robot(), qc);
+  struct G {
+    IDual over;
+    Interval at_c, range;
+  };
+  std::vector<G> gs;
+  if (ic.radial)
+    gs.push_back({sqr(xb(ic.u)) + sqr(xb(ic.v)), sqr(xc(ic.u)) + sqr(xc(ic.v)), Interval(ic.rho2_min, ic.rho2_max)});
+  if (ic.height) gs.push_back({xb(ic.z), xc(ic.z), Interval(ic.z_lo, ic.z_hi)});
+  for (const G& g : gs) {
+    if (g.over.v.lo() > g.range.hi() || g.over.v.hi() < g.range.lo()) return false;  // proved outside W
+    if (g.range.lo() <= g.over.v.lo() && g.over.v.hi() <= g.range.hi()) continue;     // proved satisfied
+    if (unresolved) *unresolved = true;
+    for (int s = 0; s < ns; ++s) {
+      const Interval Gs = g.over.deriv(s);
+      if (Gs.contains_zero()) continue;
+      Interval rest = g.at_c;
+      for (int r = 0; r < ns; ++r)
+        if (r != s) rest += g.over.deriv(r) * (box(th[r]) - Interval(c[r]));
+      const Interval t = (g.range - rest) / Gs;
+      const Interval x = Interval(c[s]) + t;
+      const double lo = std::max(box(th[s]).lo(), x.lo()), hi = std::min(box(th[s]).hi(), x.hi());
+      if (!(lo <= hi)) return false;
+      box(th[s]) = Interval(lo, hi);
+    }
+  }
+  return true;
+}
+
+namespace {
+
 // alpha_dC with the speeds resolved inside the enclosure (VariableLayout::inner_speeds).
 // Without friction, C-bar - C_pi is a quadratic form in theta_dot plus gravity's part,
 //   v(theta, theta_dot) = sum_{a <= b} theta_dot_a theta_dot_b c_ab(theta) + g(theta),
@@ -1757,8 +1841,9 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
 // `theta1` gets the middles of the slices, the inside one first: candidates for the centre.
 BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box,
                            std::vector<Interval>& slices, std::vector<double>& theta1,
-                           const std::vector<bool>& moves_tip) {
-  constexpr int kMaxCalls = 64, kMaxSlices = 32;
+                           const std::vector<bool>& moves_tip, int max_calls) {
+  const int kMaxCalls = max_calls;
+  constexpr int kMaxSlices = 32;
   double wmin = 0.0;  // as narrow as the other angles that move the tip (jointsMovingTip)
   for (int i = 1; i < L.n; ++i)
     if (moves_tip[i]) wmin = std::max(wmin, box(i).width());
@@ -1858,6 +1943,12 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   const std::vector<bool> moves_tip = jointsMovingTip(p.robot());  // the angles that decide W
   // theta_1 matters only for W: resolved inside each box's classification, never split in the heap
   const bool project_first = L.drop_first && moves_tip[0];
+  // W's theta_1-invariant constraints, which shrink the boxes on W's boundary
+  // (contractByInvariantW), where the first joint turns about the height axis
+  VariableLayout Lw = L;
+  Lw.drop_first = true;
+  const InvariantConstraints w_inv = invariantConstraints(p, Lw);
+  const bool contract_w = w_inv.radial || w_inv.height;
   std::priority_queue<Box> heap;
   // One box's evaluation, without shared state (workers run it in parallel): its class, the
   // value at its centre (for parameters enclosed vertex by vertex, the best of the vertices at
@@ -1874,8 +1965,14 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
                       const Eigen::VectorXd& known) {  // known: the witness whose value is prune_below
     Evaluated e;
     if (!contractSpeeds(p, L, b)) return e;  // the box misses the speed ball
+    // W's theta_1-invariant constraints first: they shrink a box across them, and while a box
+    // still crosses one, no theta_1 can put all of it in W, so its theta_1 slices are examined
+    // only briefly (for slices outside W), not cut down to the other angles' widths
+    bool crosses = false;
+    if (contract_w && !contractByInvariantW(p, w_inv, L.n, b, &crosses)) return e;
     std::vector<double> theta1;
-    const BoxClass cls = project_first ? classifyOverFirst(p, L, b, slices, theta1, moves_tip) : classifyZ(p, L, b);
+    const BoxClass cls = project_first ? classifyOverFirst(p, L, b, slices, theta1, moves_tip, crosses ? 4 : 64)
+                                       : classifyZ(p, L, b);
     if (cls == BoxClass::Outside) return e;
     e.c = centre(b);
     if (project_first) {  // the first theta_1 candidate that puts the centre in W (a witness)

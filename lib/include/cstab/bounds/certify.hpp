@@ -142,16 +142,30 @@ std::vector<bool> jointsMovingTip(const RobotModel& m);
 
 InvariantConstraints invariantConstraints(const BoundsProblem& p, const VariableLayout& L);
 
+// Shrinks the angles of a box so that it still holds every configuration of the box in W, by
+// W's theta_1-invariant constraints (InvariantConstraints: rho^2 in [rho2_min, rho2_max], the
+// height in [z_lo, z_hi]; necessary for W whether or not the quantity drops theta_1). Each
+// constraint g in [lo, hi] in mean-value form about the box's centre c,
+//   g(theta) in g(c) + sum_i G_i (theta_i - c_i),   G_i enclosing dg/dtheta_i over the box,
+// gives theta_i - c_i in ([lo, hi] - g(c) - sum_{j != i} G_j (theta_j - c_j)) / G_i wherever
+// 0 is not in G_i (the mean-value form holds on every sub-box, with the same c and G). A box
+// across W's boundary so loses, to second order in its width, the part outside W that its
+// enclosure would otherwise count. Returns false when the box holds no configuration of W.
+// `unresolved` (optional) is set when some constraint is not proved satisfied over the box.
+bool contractByInvariantW(const BoundsProblem& p, const InvariantConstraints& ic, int n, VecX<Interval>& box,
+                          bool* unresolved = nullptr);
+
 // The class of a z box against W x V for a quantity that does not depend on theta_1
 // (drop_first), i.e. of its projection along theta_1: Inside when some theta_1 of the box puts
 // every point of the other variables in W, Outside when none puts any. theta_1 is cut into
 // `slices` (in: a parent box's, or empty for all of box(0); out: those not proved outside W,
 // the others removing only points outside W) and box(0) shrinks to their hull. `theta1` gets
 // candidate values for the box's centre (an inside slice's middle first). Slices are cut until
-// they are as narrow as the other angles that move the tip (`moves_tip`, from jointsMovingTip).
+// they are as narrow as the other angles that move the tip (`moves_tip`, from jointsMovingTip),
+// or `max_calls` classifications are spent (the slices not examined are kept).
 BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box,
                            std::vector<Interval>& slices, std::vector<double>& theta1,
-                           const std::vector<bool>& moves_tip);
+                           const std::vector<bool>& moves_tip, int max_calls = 64);
 
 // Certified bracket of the supremum over the quantity's domain. Without uncertainty,
 // alpha_M1 and alpha_dC are exactly 0 (status certified, no cells).
