@@ -335,7 +335,7 @@ TEST_CASE("alpha_dC's inner speed search holds points on the speed sphere", "[bo
 TEST_CASE("W's theta_1-invariant constraints hold on W and match the polygon", "[bounds][domain]") {
   for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
     const Setup s(path);
-    const InvariantConstraints c = invariantConstraints(s.bp, layoutOf(s.bp, QuantityKind::AlphaDC));
+    const InvariantConstraints c = invariantConstraints(s.bp);
     INFO(path);
     if (std::string(path).find("panda") != std::string::npos) {  // its chain starts at joint 2, a horizontal axis
       CHECK_FALSE(c.radial);
@@ -373,9 +373,7 @@ TEST_CASE("contracting a box by W's theta_1-invariant constraints keeps every co
   // hold every configuration of W that the box held, and a box called empty none.
   for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml"}) {
     const Setup s(path);
-    VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM);
-    L.drop_first = true;
-    const InvariantConstraints ic = invariantConstraints(s.bp, L);
+    const InvariantConstraints ic = invariantConstraints(s.bp);
     REQUIRE((ic.radial && ic.height));
     const VecX<Interval> lim = s.w.limitBox();
     const int n = static_cast<int>(lim.size());

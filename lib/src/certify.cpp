@@ -298,11 +298,11 @@ std::vector<bool> jointsMovingTip(const RobotModel& m) {
   return moves;
 }
 
-InvariantConstraints invariantConstraints(const BoundsProblem& p, const VariableLayout& L) {
+InvariantConstraints invariantConstraints(const BoundsProblem& p) {
   InvariantConstraints c;
   const Workspace& w = *p.workspace;
   const RobotModel& m = p.robot();
-  if (!L.drop_first || m.dof() == 0 || m.joints[0].kind != JointKind::Revolute) return c;
+  if (m.dof() == 0 || m.joints[0].kind != JointKind::Revolute) return c;
   c.u = w.planeRowU();
   c.v = w.planeRowV();
   c.z = w.heightRow();
@@ -953,7 +953,7 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   L.drop_last = lastJointInvariant(p, k);
   if (k == QuantityKind::BetaKin) L.x_norm2_over_w = xNorm2OverW(*p.workspace);
   if (L.drop_first && k == QuantityKind::AlphaDC) {  // (tried on alpha_M1's matrices: no gain)
-    L.w_constraints = invariantConstraints(p, L);
+    L.w_constraints = invariantConstraints(p);
     L.w_multipliers = L.w_constraints.radial || L.w_constraints.height;
   }
   return L;
@@ -1107,9 +1107,6 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<
   return out;
 }
 
-}  // namespace
-
-namespace {
 // The tip's position in the base frame, from the tip inwards: p <- p_origin + R_origin Rot(axis,
 // q) p, the rotation applied to the vector (Rodrigues) rather than composed into frames. Exact in
 // real arithmetic like forwardKinematics' p_tip, at a third of its cost.
@@ -1130,6 +1127,23 @@ template <class S> Vec3<S> tipPositionInwards(const RobotModel& m, const VecX<S>
     p = detail::mul(detail::cast3<S>(j.R_origin), v) + detail::cast3<S>(j.p_origin);
   }
   return p;
+}
+
+// W's theta_1-invariant constraint functions g in [lo, hi] (InvariantConstraints: rho^2 and the
+// height of the tip), from the tip's position over a box (xb, with dual slots) and at its centre
+// (xc)
+struct InvariantG {
+  IDual over;
+  Interval at_c, range;
+  bool lower = true;  //!< false: the lower end is vacuous (rho^2 >= 0)
+};
+std::vector<InvariantG> invariantG(const InvariantConstraints& ic, const Vec3<IDual>& xb, const Vec3<Interval>& xc) {
+  std::vector<InvariantG> gs;
+  if (ic.radial)
+    gs.push_back({sqr(xb(ic.u)) + sqr(xb(ic.v)), sqr(xc(ic.u)) + sqr(xc(ic.v)), Interval(ic.rho2_min, ic.rho2_max),
+                  ic.rho2_min > 0.0});
+  if (ic.height) gs.push_back({xb(ic.z), xc(ic.z), Interval(ic.z_lo, ic.z_hi)});
+  return gs;
 }
 }  // namespace
 
@@ -1159,17 +1173,7 @@ bool contractByInvariantW(const BoundsProblem& p, const InvariantConstraints& ic
     qb(th[s]) = IDual::variable(box(th[s]), s, ns);
     qc(th[s]) = Interval(c[s]);
   }
-  const Vec3<IDual> xb = tipPositionInwards<IDual>(p.robot(), qb);
-  const Vec3<Interval> xc = tipPositionInwards<Interval>(p.robot(), qc);
-  struct G {
-    IDual over;
-    Interval at_c, range;
-  };
-  std::vector<G> gs;
-  if (ic.radial)
-    gs.push_back({sqr(xb(ic.u)) + sqr(xb(ic.v)), sqr(xc(ic.u)) + sqr(xc(ic.v)), Interval(ic.rho2_min, ic.rho2_max)});
-  if (ic.height) gs.push_back({xb(ic.z), xc(ic.z), Interval(ic.z_lo, ic.z_hi)});
-  for (const G& g : gs) {
+  for (const InvariantG& g : invariantG(ic, tipPositionInwards<IDual>(p.robot(), qb), tipPositionInwards<Interval>(p.robot(), qc))) {
     if (g.over.v.lo() > g.range.hi() || g.over.v.hi() < g.range.lo()) return false;  // proved outside W
     if (g.range.lo() <= g.over.v.lo() && g.over.v.hi() <= g.range.hi()) continue;     // proved satisfied
     if (unresolved) *unresolved = true;
@@ -1244,15 +1248,9 @@ std::vector<ActiveConstraint> activeConstraints(const BoundsProblem& p, const Va
     for (int s = 0; s < ns; ++s) a.dh[th[s]] = hb.deriv(s);
     out.push_back(std::move(a));
   };
-  if (ic.radial) {
-    const IDual r2b = sqr(Fb.p_tip(ic.u)) + sqr(Fb.p_tip(ic.v));
-    const Interval r2c = sqr(Fc.p_tip(ic.u)) + sqr(Fc.p_tip(ic.v));
-    add(r2b - IDual(ic.rho2_max), r2c - Interval(ic.rho2_max));
-    if (ic.rho2_min > 0.0) add(IDual(ic.rho2_min) - r2b, Interval(ic.rho2_min) - r2c);
-  }
-  if (ic.height) {
-    add(Fb.p_tip(ic.z) - IDual(ic.z_hi), Fc.p_tip(ic.z) - Interval(ic.z_hi));
-    add(IDual(ic.z_lo) - Fb.p_tip(ic.z), Interval(ic.z_lo) - Fc.p_tip(ic.z));
+  for (const InvariantG& g : invariantG(ic, Fb.p_tip, Fc.p_tip)) {  // h = g - hi <= 0 and lo - g <= 0
+    add(g.over - IDual(g.range.hi()), g.at_c - Interval(g.range.hi()));
+    if (g.lower) add(IDual(g.range.lo()) - g.over, Interval(g.range.lo()) - g.at_c);
   }
   return out;
 }
@@ -1842,7 +1840,6 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
 BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX<Interval>& box,
                            std::vector<Interval>& slices, std::vector<double>& theta1,
                            const std::vector<bool>& moves_tip, int max_calls) {
-  const int kMaxCalls = max_calls;
   constexpr int kMaxSlices = 32;
   double wmin = 0.0;  // as narrow as the other angles that move the tip (jointsMovingTip)
   for (int i = 1; i < L.n; ++i)
@@ -1863,7 +1860,7 @@ BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX
   for (int calls = 0; !pending.empty();) {
     const Interval s = pending.front();
     pending.pop_front();
-    if (inside || calls >= kMaxCalls) {  // not examined: kept whole
+    if (inside || calls >= max_calls) {  // not examined: kept whole
       kept.push_back(s);
       continue;
     }
@@ -1945,9 +1942,7 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   const bool project_first = L.drop_first && moves_tip[0];
   // W's theta_1-invariant constraints, which shrink the boxes on W's boundary
   // (contractByInvariantW), where the first joint turns about the height axis
-  VariableLayout Lw = L;
-  Lw.drop_first = true;
-  const InvariantConstraints w_inv = invariantConstraints(p, Lw);
+  const InvariantConstraints w_inv = invariantConstraints(p);
   const bool contract_w = w_inv.radial || w_inv.height;
   std::priority_queue<Box> heap;
   // One box's evaluation, without shared state (workers run it in parallel): its class, the

@@ -140,7 +140,10 @@ bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Variabl
 // are not split along the others to resolve W.
 std::vector<bool> jointsMovingTip(const RobotModel& m);
 
-InvariantConstraints invariantConstraints(const BoundsProblem& p, const VariableLayout& L);
+// W's constraints that do not depend on theta_1, where joint 1 is revolute about the height axis
+// through the origin of the polygon's plane (checked exactly); none (radial = height = false)
+// otherwise. Necessary for every configuration of W.
+InvariantConstraints invariantConstraints(const BoundsProblem& p);
 
 // Shrinks the angles of a box so that it still holds every configuration of the box in W, by
 // W's theta_1-invariant constraints (InvariantConstraints: rho^2 in [rho2_min, rho2_max], the
