@@ -1941,9 +1941,12 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   // theta_1 matters only for W: resolved inside each box's classification, never split in the heap
   const bool project_first = L.drop_first && moves_tip[0];
   // W's theta_1-invariant constraints, which shrink the boxes on W's boundary
-  // (contractByInvariantW), where the first joint turns about the height axis
+  // (contractByInvariantW), where the first joint turns about the height axis. Not for alpha_J
+  // and alpha_JI: on the PUMA, alpha_J's gap after 120 s on two workers was 0.011 with the
+  // contraction and 0.0025 without (cause not found; docs/bounds.md), although elbow3's alpha_J
+  // and alpha_JI needed a quarter of the boxes with it.
   const InvariantConstraints w_inv = invariantConstraints(p);
-  const bool contract_w = w_inv.radial || w_inv.height;
+  const bool contract_w = (w_inv.radial || w_inv.height) && k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI;
   std::priority_queue<Box> heap;
   // One box's evaluation, without shared state (workers run it in parallel): its class, the
   // value at its centre (for parameters enclosed vertex by vertex, the best of the vertices at
