@@ -16,7 +16,10 @@
 #include <unsupported/Eigen/AutoDiff>
 #include <urdf_parser/urdf_parser.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 using namespace cstab;
 using Eigen::MatrixXd;
@@ -344,6 +347,53 @@ TEST_CASE("uncertainty: nominal point, mass scaling and a payload against closed
     const VectorXd tf = um.frictionTorque<double>(pi, qd);
     CHECK(tf(0) == 0.0);
     CHECK(tf(1) == Approx(0.07 * qd(1) + 0.3 * (qd(1) > 0 ? 1.0 : -1.0)));
+  }
+}
+
+TEST_CASE("uncertainty: a link of URDF mass 0 keeps its inertia", "[model][uncertainty]") {
+  // The planar 2R with link2's mass set to 0 (its inertia izz = 0.02 stays) and to 0.3 kg.
+  std::ifstream in("data/robots/planar2r.urdf");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string urdf = text.str(), mass = "<mass value=\"1.5\"/>";
+  REQUIRE(urdf.find(mass) != std::string::npos);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  auto withMass = [&](const std::string& value, const std::string& name) {
+    std::string t = urdf;
+    t.replace(t.find(mass), mass.size(), "<mass value=\"" + value + "\"/>");
+    std::ofstream((dir / name).string()) << t;
+    return loadUrdfChain((dir / name).string(), "base_link", "tool");
+  };
+  const RobotModel m0 = withMass("0", "cstab-test-2r-mass0.urdf");
+  const RobotModel m3 = withMass("0.3", "cstab-test-2r-mass03.urdf");
+  // only a centre-of-mass offset: the nominal point must give the URDF model, inertia included
+  UncertaintySpec com;
+  LinkUncertaintySpec lc;
+  lc.link = "link2";
+  lc.com_offset = std::array<Range, 3>{Range{-0.01, 0.01}, Range{0, 0}, Range{0, 0}};
+  com.links.push_back(lc);
+  const UncertainModel uc(m0, com, "p.yaml");
+  // a mass range: a point mass at the centre of mass on top of the URDF's inertia, i.e. the
+  // same link with a URDF mass of 0.3 kg and the same inertia
+  UncertaintySpec ms;
+  LinkUncertaintySpec lm;
+  lm.link = "link2";
+  lm.mass = Range{0.0, 0.5};
+  ms.links.push_back(lm);
+  const UncertainModel um(m0, ms, "p.yaml");
+  REQUIRE(um.nominalPoint()(0) == 0.0);
+  std::mt19937 rng(29);
+  for (int t = 0; t < 20; ++t) {
+    const VectorXd q = randomQ(rng, 2);
+    const auto f0 = forwardKinematics<double>(m0, q);
+    const MatrixXd M0 = massMatrix(m0, f0);
+    REQUIRE(M0(1, 1) > 0.019);  // izz of link2 is in the URDF model
+    CHECK(relErr(massMatrix(m0, f0, uc.bodies<double>(m0, uc.nominalPoint())), M0) < 1e-14);
+    CHECK(relErr(massMatrix(m0, f0, um.bodies<double>(m0, um.nominalPoint())), M0) < 1e-14);
+    VectorXd pi(1);
+    pi(0) = 0.3;
+    const MatrixXd M3 = massMatrix(m3, forwardKinematics<double>(m3, q));
+    CHECK(relErr(massMatrix(m0, f0, um.bodies<double>(m0, pi)), M3) < 1e-14);
   }
 }
 

@@ -4,8 +4,8 @@
 //
 // Parameters, in this order: for each uncertain link its mass (when a range is given), its
 // COM offset (3, when given), its inertia about the COM (6, when given; otherwise the
-// nominal inertia scaled by mass / nominal mass); the payload's mass and COM (4); per joint
-// with friction the viscous and Coulomb coefficients (2). Friction enters C as
+// nominal inertia scaled by mass / nominal mass, or kept as it is when the nominal mass is 0);
+// the payload's mass and COM (4); per joint with friction the viscous and Coulomb coefficients (2). Friction enters C as
 // b theta_dot + f_c sign(theta_dot), with sign hulled to [-1, 1] on an interval that
 // contains 0 (the set-valued Coulomb law at rest).
 #pragma once
@@ -84,7 +84,7 @@ class UncertainModel {
   bool bodySymmetricAboutAxis(const RobotModel& m, int j) const;
   // True when parameter i is a mass (a link's or the payload's). Every body parameter is affine
   // in one mass with the other parameters fixed (linkParams: m, m c and I_c(m) - m [c]^2 with an
-  // explicit, a mass-scaled or no I_c; the payload a point mass), so a norm of something linear
+  // explicit, a mass-scaled or (nominal mass 0) a fixed I_c; the payload a point mass), so a norm of something linear
   // in the body parameters (C-bar - C_pi) is convex in each mass and largest at one of its ends,
   // whatever the centres of mass do.
   bool isMass(int i) const {
@@ -149,7 +149,9 @@ template <class S> BodyParams<S> UncertainModel::linkParams(const LinkPart& part
   } else if (n0.mass > 0.0) {
     Ic = detail::cast3<S>(n0.inertia) * (m / S(n0.mass));  // scales with mass
   } else {
-    Ic = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Zero()));
+    // a URDF link of mass 0 with an inertia: nothing to scale by, so the inertia about the centre
+    // of mass stays the URDF's and a mass range adds a point mass at the centre of mass
+    Ic = detail::cast3<S>(n0.inertia);
   }
   const Mat3<S> C = detail::skew(c);
   return {m, c * m, Mat3<S>(Ic - detail::mul(C, C) * m)};
