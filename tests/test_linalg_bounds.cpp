@@ -58,3 +58,14 @@ TEST_CASE("sigma_max bracket contains the SVD value and the 2x2 closed form", "[
     }
   }
 }
+
+TEST_CASE("no bound from a matrix the eigensolver cannot handle: InconclusiveBound, a domain_error", "[linalg][bad]") {
+  // an entry of 1e308 overflows the midpoint's eigendecomposition: no bound can be formed, and
+  // the enclosures, which treat a std::domain_error as "no bound over this box", must see one
+  IMatrix S(2, 2);
+  S(0, 0) = Interval(1e308);
+  S(1, 1) = Interval(-1e308);
+  S(0, 1) = S(1, 0) = Interval(1e308);
+  CHECK_THROWS_AS(symmetricEigenvalueBounds(S), InconclusiveBound);
+  CHECK_THROWS_AS(symmetricEigenvalueBounds(S), std::domain_error);
+}

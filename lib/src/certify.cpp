@@ -688,7 +688,7 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   if (n > 2) {
     try {
       mu = symmetricEigenvalueBounds(IMatrix(B.bottomRightCorner(n - 1, n - 1))).max_upper;
-    } catch (const std::runtime_error&) {  // no near-orthogonal eigenvector basis: deflate instead
+    } catch (const InconclusiveBound&) {  // no near-orthogonal eigenvector basis: deflate instead
     }
   }
   const Eigen::VectorXd& lc = es.eigenvalues();  // ascending

@@ -26,7 +26,7 @@ EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S) {
   const double r = rnd::sqrt_up(r2);
 
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Sm);
-  if (es.info() != Eigen::Success) throw std::runtime_error("symmetric eigensolver failed");
+  if (es.info() != Eigen::Success) throw InconclusiveBound("symmetric eigensolver failed");
   const Eigen::MatrixXd& V = es.eigenvectors();
   const Eigen::VectorXd& l = es.eigenvalues();
 
@@ -34,7 +34,7 @@ EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S) {
   IMatrix G = mulExact(V.transpose(), V);
   for (Eigen::Index i = 0; i < n; ++i) G(i, i) -= Interval(1.0);
   const double eta = frobeniusUpper(G);
-  if (!(eta < 0.5)) throw std::runtime_error("eigenvector basis too far from orthogonal to bound eigenvalues");
+  if (!(eta < 0.5)) throw InconclusiveBound("eigenvector basis too far from orthogonal to bound eigenvalues");
 
   // e >= ||Sm - V diag(l) V^T||_F
   IMatrix VL(n, n);

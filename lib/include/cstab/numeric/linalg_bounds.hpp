@@ -15,7 +15,17 @@
 
 #include <Eigen/Core>
 
+#include <stdexcept>
+
 namespace cstab {
+
+// No bound could be formed (the eigensolver failed, or its eigenvectors are too far from
+// orthogonal): inconclusive, not wrong. A std::domain_error, like an interval division by an
+// interval holding 0, so that an enclosure that catches those treats this box as unbounded.
+class InconclusiveBound : public std::domain_error {
+ public:
+  using std::domain_error::domain_error;
+};
 
 struct EigenvalueBounds {
   double min_lower;  // <= lambda_min of every member
@@ -23,8 +33,9 @@ struct EigenvalueBounds {
 };
 
 // S must be square; only its symmetric part is meaningful (the true matrix is assumed
-// symmetric, as for Gram matrices and Lyapunov residuals). Throws std::runtime_error when
-// the eigenvectors are too far from orthogonal to conclude (never seen for n <= 50).
+// symmetric, as for Gram matrices and Lyapunov residuals). Throws InconclusiveBound when the
+// eigensolver fails or its eigenvectors are too far from orthogonal to conclude (never seen
+// for n <= 50 on finite matrices).
 EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S);
 
 // Bracket [lower, upper] on sigma_max of every member of M (point or interval matrix).
