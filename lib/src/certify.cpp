@@ -2063,10 +2063,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     z.head(L.n) = s;
     consider(z);
   }
-  {  // global search (NLopt): a good witness early prunes more boxes
+  {  // global search (NLopt): a good witness early prunes more boxes. Its 16 seeds (the default;
+    // 8 before) found the Panda's alpha_dC witness 9.398 where 8 found 9.269.
     SearchOptions so;
     so.time_limit = std::min(1.0, 0.05 * opt.time_limit);
-    so.seeds = 8;
     const QuantityResult g = globalSearch(p, k, so);
     if (g.witness_theta.size()) {
       Eigen::VectorXd z(L.size());
