@@ -1109,8 +1109,9 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<
 
 // The tip's position in the base frame, from the tip inwards: p <- p_origin + R_origin Rot(axis,
 // q) p, the rotation applied to the vector (Rodrigues) rather than composed into frames. Exact in
-// real arithmetic like forwardKinematics' p_tip, with fewer operations (its cost against
-// forwardKinematics was not measured).
+// real arithmetic like forwardKinematics' p_tip, with fewer operations, but its natural interval
+// enclosure is far wider on wide boxes (docs/bounds.md: forwardKinematics in the contraction
+// saved boxes on elbow3 and the PUMA's alpha_M but cost the PUMA's alpha_M2 throughput).
 template <class S> Vec3<S> tipPositionInwards(const RobotModel& m, const VecX<S>& q) {
   Vec3<S> p = detail::cast3<S>(m.p_tip);
   for (int k = m.dof() - 1; k >= 0; --k) {
