@@ -5,9 +5,9 @@
 // Parameters, in this order: for each uncertain link its mass (when a range is given), its
 // COM offset (3, when given), its inertia about the COM (6, when given; otherwise the
 // nominal inertia scaled by mass / nominal mass, or kept as it is when the nominal mass is 0);
-// the payload's mass and COM (4); per joint with friction the viscous and Coulomb coefficients (2). Friction enters C as
-// b theta_dot + f_c sign(theta_dot), with sign hulled to [-1, 1] on an interval that
-// contains 0 (the set-valued Coulomb law at rest).
+// the payload's mass and COM (4); per joint with friction the viscous and Coulomb coefficients
+// (2). Friction enters C as b theta_dot + f_c sign(theta_dot), with sign hulled to [-1, 1] on
+// an interval that contains 0 (the set-valued Coulomb law at rest).
 #pragma once
 
 #include "cstab/io/problem.hpp"
@@ -84,9 +84,9 @@ class UncertainModel {
   bool bodySymmetricAboutAxis(const RobotModel& m, int j) const;
   // True when parameter i is a mass (a link's or the payload's). Every body parameter is affine
   // in one mass with the other parameters fixed (linkParams: m, m c and I_c(m) - m [c]^2 with an
-  // explicit, a mass-scaled or (nominal mass 0) a fixed I_c; the payload a point mass), so a norm of something linear
-  // in the body parameters (C-bar - C_pi) is convex in each mass and largest at one of its ends,
-  // whatever the centres of mass do.
+  // explicit, a mass-scaled or (nominal mass 0) a fixed I_c; the payload a point mass), so a norm
+  // of something linear in the body parameters (C-bar - C_pi) is convex in each mass and largest
+  // at one of its ends, whatever the centres of mass do.
   bool isMass(int i) const {
     if (i >= 0 && i == payload_) return true;
     for (const LinkParams& l : links_)
