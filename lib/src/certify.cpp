@@ -688,7 +688,7 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   if (n > 2) {
     try {
       mu = symmetricEigenvalueBounds(IMatrix(B.bottomRightCorner(n - 1, n - 1))).max_upper;
-    } catch (const InconclusiveBound&) {  // no near-orthogonal eigenvector basis: deflate instead
+    } catch (const InconclusiveBound&) {  // no Weyl bound (see symmetricEigenvalueBounds): deflate instead
     }
   }
   const Eigen::VectorXd& lc = es.eigenvalues();  // ascending
@@ -1109,8 +1109,8 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<
 
 // The tip's position in the base frame, from the tip inwards: p <- p_origin + R_origin Rot(axis,
 // q) p, the rotation applied to the vector (Rodrigues) rather than composed into frames. Exact in
-// real arithmetic like forwardKinematics' p_tip, with fewer operations, but its natural interval
-// enclosure is far wider on wide boxes (docs/bounds.md: forwardKinematics in the contraction
+// real arithmetic like forwardKinematics' p_tip, but its natural interval enclosure is far
+// wider on wide boxes (docs/bounds.md: forwardKinematics in the contraction
 // saved boxes on elbow3 and the PUMA's alpha_M but cost the PUMA's alpha_M2 throughput).
 template <class S> Vec3<S> tipPositionInwards(const RobotModel& m, const VecX<S>& q) {
   Vec3<S> p = detail::cast3<S>(m.p_tip);
