@@ -1943,12 +1943,22 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   // theta_1 matters only for W: resolved inside each box's classification, never split in the heap
   const bool project_first = L.drop_first && moves_tip[0];
   // W's theta_1-invariant constraints, which shrink the boxes on W's boundary
-  // (contractByInvariantW), where the first joint turns about the height axis. Not for alpha_J
-  // and alpha_JI: on the PUMA, alpha_J's gap after 120 s on two workers was 0.011 with the
-  // contraction and 0.0025 without (cause not found; docs/bounds.md), although elbow3's alpha_J
-  // and alpha_JI needed a quarter of the boxes with it.
+  // (contractByInvariantW), where the first joint turns about the height axis
   const InvariantConstraints w_inv = invariantConstraints(p);
-  const bool contract_w = (w_inv.radial || w_inv.height) && k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI;
+  const bool contract_w = w_inv.radial || w_inv.height;
+  // A box on W's boundary alternates its splits: the smear's choice, then the widest angle that
+  // moves the tip, which resolves W. Not when the smear chose an angle that does not move the
+  // tip (the PUMA's wrist) and every angle that does is already narrower: the contraction and
+  // theta_1's slices have resolved what such an angle could, and halving it again would waste
+  // every second generation (PUMA alpha_J, 30 s on one worker: gap 0.044 before, certified 1e-3
+  // after; docs/bounds.md, "Boundary splits").
+  const int first_tip_angle = project_first ? 1 : 0;  // theta_1 is resolved by its slices
+  auto tipAnglesNarrower = [&](const VecX<Interval>& b, int split) {
+    if (split < 0 || split >= L.n || moves_tip[split]) return false;
+    for (int i = first_tip_angle; i < L.n; ++i)
+      if (moves_tip[i] && !(b(i).width() < b(split).width())) return false;
+    return true;
+  };
   std::priority_queue<Box> heap;
   // One box's evaluation, without shared state (workers run it in parallel): its class, the
   // value at its centre (for parameters enclosed vertex by vertex, the best of the vertices at
@@ -2041,10 +2051,11 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     if (std::isfinite(u) && u <= attained) return e;  // cannot beat a witness
     double size = 0.0;
     for (int i = 0; i < b.size(); ++i) size += b(i).width() / std::max(D0(i).width(), 1e-300);
-    // boxes on the boundary of W alternate: the smear's choice, then the widest angle (which
-    // resolves the classification)
+    // boxes on the boundary of W alternate: the smear's choice, then the widest angle that
+    // moves the tip (which resolves the classification), unless those are narrower already
+    const bool resolve_w = cls == BoxClass::Boundary && depth % 2 != 0 && !tipAnglesNarrower(b, split);
     e.keep = true;
-    e.box = Box{b, u, (cls == BoxClass::Inside || depth % 2 == 0) ? split : -1, size, cls, depth, std::move(slices)};
+    e.box = Box{b, u, resolve_w ? -1 : split, size, cls, depth, std::move(slices)};
     return e;
   };
   // its result, with the shared state held: the witness candidate, then the box unless pruned
