@@ -337,11 +337,11 @@ TEST_CASE("W's theta_1-invariant constraints hold on W and match the polygon", "
     const Setup s(path);
     const InvariantConstraints c = invariantConstraints(s.bp);
     INFO(path);
-    if (std::string(path).find("panda") != std::string::npos) {  // its chain starts at joint 2, a horizontal axis
-      CHECK_FALSE(c.radial);
-      CHECK_FALSE(c.height);
+    if (std::string(path).find("panda") != std::string::npos) {  // its chain starts at joint 2, a horizontal axis:
+      CHECK(c.in_joint_frame);  // its constraints are checked in "... in joint 1's frame (the Panda)"
       continue;
     }
+    CHECK_FALSE(c.in_joint_frame);
     REQUIRE(c.radial);  // the first joint turns about the vertical through the origin
     const std::vector<Eigen::Vector2d>& P = s.w.polygon();
     long double far = 0.0L, near = 1e300L;
@@ -368,13 +368,66 @@ TEST_CASE("W's theta_1-invariant constraints hold on W and match the polygon", "
   }
 }
 
+TEST_CASE("W's theta_1-invariant constraints in joint 1's frame (the Panda)", "[bounds][domain]") {
+  // The Panda's chain starts at joint 2, about a horizontal axis (the base frame's y up to the
+  // URDF's rounding of pi/2): the tip's coordinate along it and its squared distance from it
+  // must not change with theta_1, and every configuration of W must satisfy their ranges, which
+  // for this W (x in [0.40, 0.65], y in [-0.20, 0.20], z in [-0.15, 0.15]) are about
+  // y in [-0.20, 0.20] and x^2 + z^2 in [0.16, 0.4450].
+  const Setup s("data/problems/panda.yaml");
+  const InvariantConstraints ic = invariantConstraints(s.bp);
+  REQUIRE(ic.in_joint_frame);
+  REQUIRE((ic.radial && ic.height));
+  CHECK(ic.z_lo == Approx(-0.20).margin(1e-9));
+  CHECK(ic.z_hi == Approx(0.20).margin(1e-9));
+  CHECK(ic.rho2_min == Approx(0.16).margin(1e-9));
+  CHECK(ic.rho2_max == Approx(0.65 * 0.65 + 0.15 * 0.15).margin(1e-9));
+  auto invariants = [&](const Eigen::VectorXd& q, Interval& axial, Interval& r2) {
+    const auto f = forwardKinematics<double>(s.m, q);
+    const Vec3<Interval> y = invariantFrame(ic, Vec3<Interval>(Interval(f.p_tip(0)), Interval(f.p_tip(1)), Interval(f.p_tip(2))));
+    axial = y(ic.z);
+    r2 = sqr(y(ic.u)) + sqr(y(ic.v));
+  };
+  const VecX<Interval> lim = s.w.limitBox();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (int t = 0; t < 200; ++t) {
+    Eigen::VectorXd q(lim.size());
+    for (int i = 0; i < q.size(); ++i) q(i) = lim(i).lo() + lim(i).width() * u01(rng);
+    Interval a0, r0, a1, r1;
+    invariants(q, a0, r0);
+    q(0) = lim(0).lo() + lim(0).width() * u01(rng);
+    invariants(q, a1, r1);
+    CHECK(a1.mid() == Approx(a0.mid()).margin(1e-12));
+    CHECK(r1.mid() == Approx(r0.mid()).margin(1e-12));
+    // joint 2's axis is the base frame's +y, the joint frame's origin the base's: the axial
+    // coordinate is the tip's y and the squared distance its x^2 + z^2
+    const auto f = forwardKinematics<double>(s.m, q);
+    CHECK(a1.mid() == Approx(f.p_tip(1)).margin(1e-9));
+    CHECK(r1.mid() == Approx(f.p_tip(0) * f.p_tip(0) + f.p_tip(2) * f.p_tip(2)).margin(1e-9));
+  }
+  long checked = 0;
+  for (const Eigen::VectorXd& q : sampleW(s.w, 2000, 3)) {
+    Interval a, r2;
+    invariants(q, a, r2);
+    CHECK(a.hi() >= ic.z_lo);
+    CHECK(a.lo() <= ic.z_hi);
+    CHECK(r2.hi() >= ic.rho2_min);
+    CHECK(r2.lo() <= ic.rho2_max);
+    ++checked;
+  }
+  CHECK(checked == 2000);
+}
+
 TEST_CASE("contracting a box by W's theta_1-invariant constraints keeps every configuration of W in it", "[bounds][domain]") {
   // The branch-and-bound shrinks boxes on W's boundary (contractByInvariantW); a shrunk box must
   // hold every configuration of W that the box held, and a box called empty none.
-  for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml"}) {
+  // the Panda's joint 2 is horizontal: its constraints are taken in that joint's frame
+  for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
     const Setup s(path);
     const InvariantConstraints ic = invariantConstraints(s.bp);
     REQUIRE((ic.radial && ic.height));
+    CHECK(ic.in_joint_frame == (std::string(path) == "data/problems/panda.yaml"));
     const VecX<Interval> lim = s.w.limitBox();
     const int n = static_cast<int>(lim.size());
     std::mt19937 rng(11);
@@ -383,8 +436,9 @@ TEST_CASE("contracting a box by W's theta_1-invariant constraints keeps every co
     // that violates a constraint
     auto meets = [&](const Eigen::VectorXd& q) {
       const auto f = forwardKinematics<double>(s.m, q);
-      const double r2 = f.p_tip(ic.u) * f.p_tip(ic.u) + f.p_tip(ic.v) * f.p_tip(ic.v);
-      return r2 >= ic.rho2_min && r2 <= ic.rho2_max && f.p_tip(ic.z) >= ic.z_lo && f.p_tip(ic.z) <= ic.z_hi;
+      const Vec3<Interval> y = invariantFrame(ic, Vec3<Interval>(Interval(f.p_tip(0)), Interval(f.p_tip(1)), Interval(f.p_tip(2))));
+      const double r2 = y(ic.u).mid() * y(ic.u).mid() + y(ic.v).mid() * y(ic.v).mid();
+      return r2 >= ic.rho2_min && r2 <= ic.rho2_max && y(ic.z).mid() >= ic.z_lo && y(ic.z).mid() <= ic.z_hi;
     };
     std::vector<Eigen::VectorXd> centres;
     for (const Eigen::VectorXd& a : sampleW(s.w, 120, 13)) {

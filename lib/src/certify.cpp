@@ -298,6 +298,88 @@ std::vector<bool> jointsMovingTip(const RobotModel& m) {
   return moves;
 }
 
+namespace {
+// invariantConstraints in joint 1's frame (InvariantConstraints::in_joint_frame), for a revolute
+// joint 1 whose axis is a unit coordinate axis k of its frame (exactly) and a W bounded in
+// height. The tip there is y = R0^-1 (x - p0), with R0 and p0 the joint's origin. R0^-1 is
+// enclosed from C = R0^T: with E = I - C R0, R0^-1 = (I - E)^-1 C, whose entries differ from
+// C's by at most |E| |C| / (1 - |E|) (infinity norms). y_k and y_u^2 + y_v^2 (u, v the other
+// two) do not depend on theta_1. y is affine in x, so y_k's range over W's prism (the polygon's
+// vertices times the height range's ends) is the hull over its vertices, and so is the upper
+// end of y_u^2 + y_v^2, which is convex in x; its lower end is mig(y_u)^2 + mig(y_v)^2.
+InvariantConstraints inJointFrame(const Workspace& w, const ChainJoint& j) {
+  InvariantConstraints c;
+  const std::vector<Eigen::Vector2d>& P = w.polygon();
+  if (!w.hasHeight() || P.size() < 3) return c;
+  int k = -1;
+  for (int r = 0; r < 3; ++r) {
+    if (j.axis(r) == 0.0) continue;
+    if (k >= 0 || std::fabs(j.axis(r)) != 1.0) return c;
+    k = r;
+  }
+  if (k < 0) return c;
+  Eigen::Matrix<Interval, 3, 3> E, Rinv;
+  double nE = 0.0, nC = 0.0;
+  for (int r = 0; r < 3; ++r) {
+    double rowE = 0.0, rowC = 0.0;
+    for (int s = 0; s < 3; ++s) {
+      Interval e(r == s ? 1.0 : 0.0);
+      for (int t = 0; t < 3; ++t) e -= Interval(j.R_origin(t, r)) * Interval(j.R_origin(t, s));  // (C R0)_rs
+      rowE = (Interval(rowE) + Interval(e.mag())).hi();
+      rowC = (Interval(rowC) + Interval(std::fabs(j.R_origin(s, r)))).hi();
+    }
+    nE = std::max(nE, rowE);
+    nC = std::max(nC, rowC);
+  }
+  if (!(nE < 0.5)) return c;  // not a rotation
+  const double rho = (Interval(nE) * Interval(nC) / (Interval(1.0) - Interval(nE))).hi();
+  for (int r = 0; r < 3; ++r)
+    for (int s = 0; s < 3; ++s) Rinv(r, s) = Interval(j.R_origin(s, r)) + Interval(-rho, rho);
+  c.in_joint_frame = true;
+  c.to_joint = Rinv;
+  c.origin = j.p_origin;
+  c.z = k;
+  c.u = (k + 1) % 3;
+  c.v = (k + 2) % 3;
+  bool first = true;
+  Interval axial, radial, yu, yv;
+  for (const Eigen::Vector2d& q : P)
+    for (double h : {w.heightLo(), w.heightHi()}) {
+      Vec3<Interval> x;
+      x(w.planeRowU()) = Interval(q(0));
+      x(w.planeRowV()) = Interval(q(1));
+      x(w.heightRow()) = Interval(h);
+      const Vec3<Interval> y = invariantFrame(c, x);
+      const Interval r2 = sqr(y(c.u)) + sqr(y(c.v));
+      axial = first ? y(k) : hull(axial, y(k));
+      radial = first ? r2 : hull(radial, r2);
+      yu = first ? y(c.u) : hull(yu, y(c.u));
+      yv = first ? y(c.v) : hull(yv, y(c.v));
+      first = false;
+    }
+  c.height = true;
+  c.z_lo = axial.lo();
+  c.z_hi = axial.hi();
+  c.radial = true;
+  c.rho2_max = radial.hi();
+  c.rho2_min = std::max(0.0, (sqr(Interval(yu.mig())) + sqr(Interval(yv.mig()))).lo());
+  return c;
+}
+
+// the tip in the constraints' frame (invariantFrame), for the interval duals of the contraction too
+template <class S> Vec3<S> toInvariantFrame(const InvariantConstraints& ic, const Vec3<S>& x) {
+  if (!ic.in_joint_frame) return x;
+  Vec3<S> y;
+  for (int r = 0; r < 3; ++r) {
+    y(r) = S(ic.to_joint(r, 0)) * (x(0) - S(Interval(ic.origin(0))));
+    for (int s = 1; s < 3; ++s) y(r) = y(r) + S(ic.to_joint(r, s)) * (x(s) - S(Interval(ic.origin(s))));
+  }
+  return y;
+}
+}  // namespace
+
+Vec3<Interval> invariantFrame(const InvariantConstraints& ic, const Vec3<Interval>& x) { return toInvariantFrame(ic, x); }
+
 InvariantConstraints invariantConstraints(const BoundsProblem& p) {
   InvariantConstraints c;
   const Workspace& w = *p.workspace;
@@ -313,7 +395,7 @@ InvariantConstraints invariantConstraints(const BoundsProblem& p) {
     for (int k = 0; k < 3; ++k) a[r] += Interval(j.R_origin(r, k)) * Interval(j.axis(k));
   }
   auto zero = [](const Interval& x) { return x.lo() == 0.0 && x.hi() == 0.0; };
-  if (!(zero(a[c.u]) && zero(a[c.v]))) return c;  // the axis is along the height axis
+  if (!(zero(a[c.u]) && zero(a[c.v]))) return inJointFrame(w, j);  // not the height axis
   if (j.p_origin(c.u) != 0.0 || j.p_origin(c.v) != 0.0) return c;
   if (w.hasHeight()) {
     c.height = true;
@@ -1139,7 +1221,9 @@ struct InvariantG {
   Interval at_c, range;
   bool lower = true;  //!< false: the lower end is vacuous (rho^2 >= 0)
 };
-std::vector<InvariantG> invariantG(const InvariantConstraints& ic, const Vec3<IDual>& xb, const Vec3<Interval>& xc) {
+std::vector<InvariantG> invariantG(const InvariantConstraints& ic, const Vec3<IDual>& xb_base, const Vec3<Interval>& xc_base) {
+  const Vec3<IDual> xb = toInvariantFrame(ic, xb_base);
+  const Vec3<Interval> xc = toInvariantFrame(ic, xc_base);
   std::vector<InvariantG> gs;
   if (ic.radial)
     gs.push_back({sqr(xb(ic.u)) + sqr(xb(ic.v)), sqr(xc(ic.u)) + sqr(xc(ic.v)), Interval(ic.rho2_min, ic.rho2_max),
@@ -1943,7 +2027,8 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   // theta_1 matters only for W: resolved inside each box's classification, never split in the heap
   const bool project_first = L.drop_first && moves_tip[0];
   // W's theta_1-invariant constraints, which shrink the boxes on W's boundary
-  // (contractByInvariantW), where the first joint turns about the height axis
+  // (contractByInvariantW), where the first joint turns about the height axis or about a
+  // coordinate axis of its own frame (the Panda's)
   const InvariantConstraints w_inv = invariantConstraints(p);
   const bool contract_w = w_inv.radial || w_inv.height;
   // A box on W's boundary alternates its splits: the smear's choice, then the widest angle that

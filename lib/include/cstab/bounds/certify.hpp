@@ -65,11 +65,24 @@ void setEnclosureShrink(double shrink);
 // from that axis and its height are invariant, and W lies in rho2_min <= rho^2 <= rho2_max (the
 // polygon's nearest and farthest points from the axis, rounded outwards) and in the height
 // range. radial and height say which hold; neither where the check fails.
+//
+// Where joint 1 turns about another axis (the Panda's joint 2, horizontal), the same holds in
+// joint 1's frame (in_joint_frame): with y = to_joint (x - origin) the tip there (to_joint
+// encloses the inverse of the joint's origin rotation), y's coordinate along the joint's axis
+// (the "height" role, y_z) and its squared distance from it (y_u^2 + y_v^2) do not depend on
+// theta_1, and their ranges over W come from the vertices of W's prism, the polygon times the
+// height range (required there).
 struct InvariantConstraints {
   bool radial = false, height = false;
   double rho2_min = 0.0, rho2_max = 0.0, z_lo = 0.0, z_hi = 0.0;
-  int u = 0, v = 1, z = 2;  //!< rows of the tip position: the polygon's plane and the height axis
+  int u = 0, v = 1, z = 2;  //!< rows of the tip position: the radial pair and the axial row
+  bool in_joint_frame = false;
+  Eigen::Matrix<Interval, 3, 3> to_joint = Eigen::Matrix<Interval, 3, 3>::Constant(Interval(0.0));
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
 };
+// The tip's position x (base frame) in the frame where ic's constraints are stated: x itself, or
+// joint 1's frame (InvariantConstraints::in_joint_frame). Interval enclosure.
+Vec3<Interval> invariantFrame(const InvariantConstraints& ic, const Vec3<Interval>& x);
 // How a quantity's variables z are laid out: theta (n), then theta_dot (nv), then pi (np).
 struct VariableLayout {
   int n = 0, nv = 0, np = 0;
@@ -141,7 +154,8 @@ bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Variabl
 std::vector<bool> jointsMovingTip(const RobotModel& m);
 
 // W's constraints that do not depend on theta_1, where joint 1 is revolute about the height axis
-// through the origin of the polygon's plane (checked exactly); none (radial = height = false)
+// through the origin of the polygon's plane (checked exactly), or about a coordinate axis of its
+// own frame with W bounded in height (in joint 1's frame); none (radial = height = false)
 // otherwise. Necessary for every configuration of W.
 InvariantConstraints invariantConstraints(const BoundsProblem& p);
 
