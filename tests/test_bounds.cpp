@@ -422,12 +422,28 @@ TEST_CASE("W's theta_1-invariant constraints in joint 1's frame (the Panda)", "[
 TEST_CASE("contracting a box by W's theta_1-invariant constraints keeps every configuration of W in it", "[bounds][domain]") {
   // The branch-and-bound shrinks boxes on W's boundary (contractByInvariantW); a shrunk box must
   // hold every configuration of W that the box held, and a box called empty none.
-  // the Panda's joint 2 is horizontal: its constraints are taken in that joint's frame
-  for (const char* path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
+  // The Panda's joint 2 is horizontal, and elbow3 with its first joint moved off the polygon's
+  // origin turns about a vertical axis through (0.05, 0.02): both take their constraints in
+  // joint 1's frame.
+  std::ifstream in(std::filesystem::current_path() / "data/robots/elbow3.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string yaw = "<origin xyz=\"0 0 0.3\" rpy=\"0 0 0\"/>";
+  const size_t at = urdf.find(yaw, urdf.find("<joint name=\"yaw\""));
+  REQUIRE(at != std::string::npos);
+  urdf.replace(at, yaw.size(), "<origin xyz=\"0.05 0.02 0.3\" rpy=\"0 0 0\"/>");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  std::ofstream(dir / "cstab-test-elbow3-offaxis.urdf") << urdf;
+  const std::string offaxis = (dir / "cstab-test-elbow3-offaxis.yaml").string();
+  std::ofstream(offaxis) << "robot: {urdf: " << (dir / "cstab-test-elbow3-offaxis.urdf").string()
+                         << ", base: base_link, tip: tool, task_space: [x, y, z]}\n"
+                            "workspace: {polygon: [[0.30, -0.15], [0.50, -0.15], [0.50, 0.15], [0.30, 0.15]], "
+                            "height: [0.10, 0.30]}\n";
+  for (const std::string& path : {std::string("data/problems/elbow3.yaml"), std::string("data/problems/puma560.yaml"),
+                                  std::string("data/problems/panda.yaml"), offaxis}) {
     const Setup s(path);
     const InvariantConstraints ic = invariantConstraints(s.bp);
     REQUIRE((ic.radial && ic.height));
-    CHECK(ic.in_joint_frame == (std::string(path) == "data/problems/panda.yaml"));
+    CHECK(ic.in_joint_frame == (path == "data/problems/panda.yaml" || path == offaxis));
     const VecX<Interval> lim = s.w.limitBox();
     const int n = static_cast<int>(lim.size());
     std::mt19937 rng(11);

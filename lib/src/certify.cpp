@@ -318,7 +318,7 @@ InvariantConstraints inJointFrame(const Workspace& w, const ChainJoint& j) {
     k = r;
   }
   if (k < 0) return c;
-  Eigen::Matrix<Interval, 3, 3> E, Rinv;
+  Eigen::Matrix<Interval, 3, 3> Rinv;
   double nE = 0.0, nC = 0.0;
   for (int r = 0; r < 3; ++r) {
     double rowE = 0.0, rowC = 0.0;
@@ -396,7 +396,7 @@ InvariantConstraints invariantConstraints(const BoundsProblem& p) {
   }
   auto zero = [](const Interval& x) { return x.lo() == 0.0 && x.hi() == 0.0; };
   if (!(zero(a[c.u]) && zero(a[c.v]))) return inJointFrame(w, j);  // not the height axis
-  if (j.p_origin(c.u) != 0.0 || j.p_origin(c.v) != 0.0) return c;
+  if (j.p_origin(c.u) != 0.0 || j.p_origin(c.v) != 0.0) return inJointFrame(w, j);  // off the origin
   if (w.hasHeight()) {
     c.height = true;
     c.z_lo = w.heightLo();

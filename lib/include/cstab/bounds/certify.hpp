@@ -66,12 +66,12 @@ void setEnclosureShrink(double shrink);
 // polygon's nearest and farthest points from the axis, rounded outwards) and in the height
 // range. radial and height say which hold; neither where the check fails.
 //
-// Where joint 1 turns about another axis (the Panda's joint 2, horizontal), the same holds in
-// joint 1's frame (in_joint_frame): with y = to_joint (x - origin) the tip there (to_joint
-// encloses the inverse of the joint's origin rotation), y's coordinate along the joint's axis
-// (the "height" role, y_z) and its squared distance from it (y_u^2 + y_v^2) do not depend on
-// theta_1, and their ranges over W come from the vertices of W's prism, the polygon times the
-// height range (required there).
+// Where joint 1 turns about another axis (the Panda's joint 2, horizontal) or about a vertical
+// axis off the polygon's origin, the same holds in joint 1's frame (in_joint_frame): with
+// y = to_joint (x - origin) the tip there (to_joint encloses the inverse of the joint's origin
+// rotation), y's coordinate along the joint's axis (row z, in the height's role) and its squared
+// distance from the axis (rows u and v) do not depend on theta_1. Their ranges over W come from
+// the vertices of W's prism, the polygon times the height range, which is required there.
 struct InvariantConstraints {
   bool radial = false, height = false;
   double rho2_min = 0.0, rho2_max = 0.0, z_lo = 0.0, z_hi = 0.0;
