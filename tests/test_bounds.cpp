@@ -41,6 +41,19 @@ std::string writeProblem(const std::string& name, const std::string& urdf, const
   f << "robot: {urdf: " << std::filesystem::current_path().string() << "/data/robots/" << urdf << ", " << rest;
   return path;
 }
+// Writes data/robots/ROBOT with joint JOINT's origin element `from` replaced by `to` to the temp
+// directory as NAME and returns its path; fails the test when the joint has no such origin.
+std::string writeUrdfWithOrigin(const std::string& robot, const std::string& joint, const std::string& from,
+                                const std::string& to, const std::string& name) {
+  std::ifstream in(std::filesystem::current_path() / "data/robots" / robot);
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = urdf.find(from, urdf.find("<joint name=\"" + joint + "\""));
+  REQUIRE(at != std::string::npos);
+  urdf.replace(at, from.size(), to);
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << urdf;
+  return path;
+}
 // lambda_min(M_pi(q)) in floating point (the base-frame CRBA, checked against KDL).
 double lambdaMinOf(const Setup& s, const Eigen::VectorXd& q, const Eigen::VectorXd& pi) {
   const Eigen::MatrixXd M = massMatrix(s.m, forwardKinematics<double>(s.m, q), s.u.bodies<double>(s.m, pi));
@@ -425,16 +438,11 @@ TEST_CASE("contracting a box by W's theta_1-invariant constraints keeps every co
   // The Panda's joint 2 is horizontal, and elbow3 with its first joint moved off the polygon's
   // origin turns about a vertical axis through (0.05, 0.02): both take their constraints in
   // joint 1's frame.
-  std::ifstream in(std::filesystem::current_path() / "data/robots/elbow3.urdf");
-  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string yaw = "<origin xyz=\"0 0 0.3\" rpy=\"0 0 0\"/>";
-  const size_t at = urdf.find(yaw, urdf.find("<joint name=\"yaw\""));
-  REQUIRE(at != std::string::npos);
-  urdf.replace(at, yaw.size(), "<origin xyz=\"0.05 0.02 0.3\" rpy=\"0 0 0\"/>");
-  const std::filesystem::path dir = std::filesystem::temp_directory_path();
-  std::ofstream(dir / "cstab-test-elbow3-offaxis.urdf") << urdf;
-  const std::string offaxis = (dir / "cstab-test-elbow3-offaxis.yaml").string();
-  std::ofstream(offaxis) << "robot: {urdf: " << (dir / "cstab-test-elbow3-offaxis.urdf").string()
+  const std::string offaxis_urdf = writeUrdfWithOrigin("elbow3.urdf", "yaw", "<origin xyz=\"0 0 0.3\" rpy=\"0 0 0\"/>",
+                                                       "<origin xyz=\"0.05 0.02 0.3\" rpy=\"0 0 0\"/>",
+                                                       "cstab-test-elbow3-offaxis.urdf");
+  const std::string offaxis = (std::filesystem::temp_directory_path() / "cstab-test-elbow3-offaxis.yaml").string();
+  std::ofstream(offaxis) << "robot: {urdf: " << offaxis_urdf
                          << ", base: base_link, tip: tool, task_space: [x, y, z]}\n"
                             "workspace: {polygon: [[0.30, -0.15], [0.50, -0.15], [0.50, 0.15], [0.30, 0.15]], "
                             "height: [0.10, 0.30]}\n";
@@ -543,16 +551,12 @@ TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the las
   // depend on theta_6 (the last body is symmetric), so alpha_dC drops it, but W's constraints,
   // which its enclosures subtract with multipliers, do. Boxes around the worst case, theta_6 whole
   // (it is never split), against random points of their part in W x V x Pi.
-  std::ifstream in(std::filesystem::current_path() / "data/robots/puma560.urdf");
-  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string flange = "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>";
-  const size_t at = urdf.find(flange, urdf.find("<joint name=\"flange_joint\""));
-  REQUIRE(at != std::string::npos);
-  urdf.replace(at, flange.size(), "<origin xyz=\"0.15 0 0.05\" rpy=\"0 0 0\"/>");
+  const std::string offtip_urdf = writeUrdfWithOrigin("puma560.urdf", "flange_joint", "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>",
+                                                      "<origin xyz=\"0.15 0 0.05\" rpy=\"0 0 0\"/>",
+                                                      "cstab-test-puma-offtip.urdf");
   const std::filesystem::path dir = std::filesystem::temp_directory_path();
-  std::ofstream(dir / "cstab-test-puma-offtip.urdf") << urdf;
   std::ofstream(dir / "cstab-test-puma-offtip.yaml")
-      << "robot: {urdf: " << (dir / "cstab-test-puma-offtip.urdf").string()
+      << "robot: {urdf: " << offtip_urdf
       << ", base: base_link, tip: flange, task_space: [x, y, z, rx, ry, rz]}\n"
          "workspace: {polygon: [[0.35, -0.15], [0.65, -0.15], [0.65, 0.15], [0.35, 0.15]], height: [0.0, 0.1], "
          "max_joint_speed: 1.0}\n"
