@@ -821,6 +821,42 @@ TEST_CASE("alpha_M2 of the 6-joint arm: the deflated eigenvalue bound is finite 
   CHECK(finite == total);
 }
 
+TEST_CASE("alpha_M2 of the 6-joint arm: the relative (congruence) bound proves lambda_min > 0 on wide boxes and holds",
+          "[bounds][soundness]") {
+  // On 0.4 rad boxes the PUMA's shoulder entries vary by far more than the wrist's eigenvalue
+  // (4e-5), so neither Weyl's radius nor the deflation proves M_pi positive definite there (none
+  // of these boxes had a finite bound before lambdaMinRelative). Measured against the diagonal
+  // of its rows and columns (X M X^T, X the inverse Cholesky factor at the centre), the variation
+  // is below 1 on most of them.
+  const Setup s("data/problems/puma560.yaml");
+  const QuantityKind k = QuantityKind::AlphaM2;
+  const VecX<Interval> D = domainBox(s.bp, k);
+  const VariableLayout L = layoutOf(s.bp, k);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int finite = 0, total = 0;
+  for (const Eigen::VectorXd& q : sampleW(s.w, 24, 37)) {
+    VecX<Interval> b = D;
+    for (int i = 0; i < L.n; ++i)
+      b(i) = Interval(std::max(D(i).lo(), q(i) - 0.2), std::min(D(i).hi(), q(i) + 0.2));
+    const double up = upperOverBox(s.bp, k, b);
+    ++total;
+    if (!std::isfinite(up)) continue;
+    ++finite;
+    double vmax = 0.0;
+    for (int j = 0; j < 400; ++j) {
+      Eigen::VectorXd z(D.size());
+      for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
+      if (j % 2 == 0) z(L.n + s.u.payloadMass()) = 0.0;  // the lightest payload, where the worst case lies
+      vmax = std::max(vmax, quantityAt(s.bp, k, z));
+    }
+    INFO("theta " << q.transpose() << ": upper " << up << ", sampled max " << vmax);
+    CHECK(vmax <= up);
+  }
+  INFO(finite << " of " << total << " boxes with a finite bound");
+  CHECK(2 * finite >= total);
+}
+
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
   const Setup s("data/problems/minnesota2.yaml");
   CertifyOptions opt;

@@ -791,6 +791,44 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   return r.hi();
 }
 
+// A lower bound on lambda_min of every symmetric M over a box, M in Mbox and in Mc + sum_i D_i t_i
+// (t in T), relative to the scale of each direction: for any non-singular point matrix X,
+// M = S A S^T with S = X^-1 and A = X M X^T, and by Ostrowski's theorem lambda_min(M) = theta
+// lambda_min(A) with theta >= lambda_min(S S^T) = 1 / lambda_max(X^T X) when lambda_min(A) > 0. With
+// X the inverse of the floating-point Cholesky factor of M's midpoint at the centre, A is close
+// to I, and each entry of M's variation is measured against the diagonal of its rows and
+// columns: a graded M (a 6-joint arm's, 3 kg m^2 at the shoulder, 4e-5 at the wrist) is proved
+// positive definite on boxes where an absolute radius (Weyl) set by the shoulder's entries
+// swamps the wrist's eigenvalue. First order in the width (the eigenvectors' turning costs
+// theta), so it serves wide boxes; lambdaMaxSecondOrder serves narrow ones. Returns -inf if
+// no positive bound is formed.
+double lambdaMinRelative(const IMatrix& Mc, const IMatrix& Mbox, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
+  const Eigen::Index n = Mc.rows();
+  Eigen::MatrixXd Mm = midpoints(Mc);
+  Mm = 0.5 * (Mm + Mm.transpose());
+  const Eigen::LLT<Eigen::MatrixXd> llt(Mm);
+  if (llt.info() != Eigen::Success) return -kInf;
+  const Eigen::MatrixXd X = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
+  if (!X.allFinite()) return -kInf;
+  const IMatrix Xi = toInterval(X), XiT = toInterval(Eigen::MatrixXd(X.transpose()));
+  IMatrix A = mul(mul(Xi, Mbox), XiT);  // the natural enclosure, met with the mean-value one
+  const IMatrix Ac = mul(mul(Xi, Mc), XiT);
+  IMatrix Amv = Ac;
+  std::vector<IMatrix> DA(D.size());
+  for (size_t i = 0; i < D.size(); ++i)
+    if (!isZero(T(i))) {
+      DA[i] = mul(mul(Xi, D[i]), XiT);
+      Amv += DA[i] * T(i);
+    }
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (Eigen::Index b = 0; b < n; ++b) A(a, b) = meet(A(a, b), Amv(a, b));
+  const double lA = symmetricEigenvalueBounds(A).min_lower;
+  if (!(lA > 0.0)) return -kInf;
+  const double lXX = symmetricEigenvalueBounds(mul(XiT, Xi)).max_upper;
+  if (!(lXX > 0.0) || !std::isfinite(lXX)) return -kInf;
+  return (Interval(lA) / Interval(lXX)).lo();
+}
+
 Eigen::VectorXd centre(const VecX<Interval>& b) {
   Eigen::VectorXd c(b.size());
   for (int i = 0; i < b.size(); ++i) c(i) = b(i).mid();
@@ -1869,6 +1907,13 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
             *split_dim = i;
           }
         }
+      }
+      if (k == QuantityKind::AlphaM2 && n > 1 && !(phiUpper(phiOf(k), lam) <= enough)) {  // G = -M_pi
+        const Centred ct = centredOffsets(box);
+        std::vector<IMatrix> DM(D.size());
+        for (size_t i = 0; i < D.size(); ++i) DM[i] = -D[i];
+        const double lmin = lambdaMinRelative(IMatrix(-gMatrix<Interval>(p, k, L, ct.C)), IMatrix(-Gbox), DM, ct.T);
+        lam = tighter(lam, -lmin);
       }
       if (!(phiUpper(phiOf(k), lam) <= enough)) {  // else the first-order bound settles the box
         const Centred ct = centredOffsets(box);
