@@ -38,6 +38,54 @@ TEST_CASE("eigenvalue bounds of an interval matrix cover its members", "[linalg]
   REQUIRE(b.min_lower <= (3.0 - std::sqrt(2.0)) / 2.0);
 }
 
+TEST_CASE("eigenvalue bounds of an interval matrix: the radius in spectral norm (Perron root), and every member inside",
+          "[linalg]") {
+  // A diagonal radius r on n = 6 diagonal entries: members' eigenvalues move by at most r, and the
+  // Perron root of the radius matrix is r where its Frobenius norm is sqrt(6) r.
+  const int n = 6;
+  const double r = 0.1;
+  IMatrix S(n, n);
+  Eigen::VectorXd c(n);
+  for (int i = 0; i < n; ++i) {
+    c(i) = 1.0 + i;
+    for (int j = 0; j < n; ++j) S(i, j) = Interval(0.0);
+    S(i, i) = Interval(c(i) - r, c(i) + r);
+  }
+  const EigenvalueBounds b = symmetricEigenvalueBounds(S);
+  CHECK(b.min_lower <= 1.0 - r);
+  CHECK(b.min_lower > 1.0 - 1.01 * r);  // Frobenius: 1 - 0.245
+  CHECK(b.max_upper >= n + r);
+  CHECK(b.max_upper < n + 1.01 * r);
+  // random symmetric interval matrices with uneven radii: random symmetric members stay inside
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int m = 2 + trial % 6;
+    Eigen::MatrixXd C(m, m), R(m, m);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j <= i; ++j) {
+        C(i, j) = C(j, i) = N(rng);
+        R(i, j) = R(j, i) = (u01(rng) < 0.3 ? 1.0 : 1e-3) * u01(rng);
+      }
+    IMatrix T(m, m);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) T(i, j) = Interval(C(i, j) - R(i, j), C(i, j) + R(i, j));
+    const EigenvalueBounds tb = symmetricEigenvalueBounds(T);
+    for (int k = 0; k < 20; ++k) {
+      Eigen::MatrixXd X(m, m);
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j <= i; ++j) {
+          const double t = k == 0 ? (i == j ? 1.0 : 0.0) : (u01(rng) < 0.5 ? -1.0 : 1.0);  // vertices of the box
+          X(i, j) = X(j, i) = C(i, j) + t * R(i, j);
+        }
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(X);
+      REQUIRE(tb.min_lower <= es.eigenvalues()(0));
+      REQUIRE(tb.max_upper >= es.eigenvalues()(m - 1));
+    }
+  }
+}
+
 TEST_CASE("sigma_max bracket contains the SVD value and the 2x2 closed form", "[linalg]") {
   std::mt19937 rng(11);
   std::normal_distribution<double> N(0.0, 1.0);

@@ -16,14 +16,36 @@ EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S) {
   if (n == 0) return {0.0, 0.0};
   Eigen::MatrixXd Sm = midpoints(S);
   Sm = (0.5 * (Sm + Sm.transpose())).eval();
-  // distance from Sm to any member: |x - Sm_ij| <= max(|hi - m|, |m - lo|)
+  // distance from Sm to any member: |x - Sm_ij| <= d_ij = max(|hi - m|, |m - lo|), so in spectral
+  // norm at most ||d||_F, and at most ||d||_2 (|Delta| <= d entrywise: ||Delta||_2 <= || |Delta| ||_2
+  // <= ||d||_2), which is the Perron root of the symmetric d' = max(d, d^T) >= d and is bounded
+  // by Collatz-Wielandt's max_i (d' v)_i / v_i for any positive v (a few power steps find a good
+  // one). Up to sqrt(n) below the Frobenius norm where the radii are spread unevenly.
+  Eigen::MatrixXd d(n, n);
   double r2 = 0.0;
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double d = std::max(up(S(i, j).hi() - Sm(i, j)), up(Sm(i, j) - S(i, j).lo()));
-      r2 = up(r2 + up(d * d));
+      d(i, j) = std::max(up(S(i, j).hi() - Sm(i, j)), up(Sm(i, j) - S(i, j).lo()));
+      r2 = up(r2 + up(d(i, j) * d(i, j)));
     }
-  const double r = rnd::sqrt_up(r2);
+  double r = rnd::sqrt_up(r2);
+  if (n > 1 && std::isfinite(r) && r > 0.0) {
+    const Eigen::MatrixXd ds = d.cwiseMax(d.transpose());
+    Eigen::VectorXd v = Eigen::VectorXd::Ones(n);
+    for (int it = 0; it < 8; ++it) {
+      Eigen::VectorXd w = ds * v;
+      const double top = w.maxCoeff();
+      if (!(top > 0.0) || !std::isfinite(top)) break;
+      v = w / top + Eigen::VectorXd::Constant(n, 1e-12);  // kept positive
+    }
+    double rho = 0.0;  // max_i (ds v)_i / v_i, rounded up
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double s = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j) s = up(s + up(ds(i, j) * v(j)));
+      rho = std::max(rho, rnd::div_up(s, v(i)));
+    }
+    if (rho < r) r = rho;
+  }
 
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Sm);
   if (es.info() != Eigen::Success) throw InconclusiveBound("symmetric eigensolver failed");
