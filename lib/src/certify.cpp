@@ -1806,8 +1806,28 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
     for (Eigen::Index a = 0; a < n; ++a)
       for (Eigen::Index b = 0; b < n; ++b) K(a, b) += (Mbar.D[i](a, b) - DpW(a, b)) * ct.T(i);
   }
-  const Interval r = sigmaMaxBracket(Xc) + sigmaMaxBracket(K) / Interval(lmin);
-  return r.hi();
+  double kmax = (sigmaMaxBracket(K) / Interval(lmin)).hi();  // sigma_max(M_pi(z)^-1 K) <= ||K|| / lambda_min
+  {
+    // or, with Y the inverse Cholesky factor of M_pi(c)'s midpoint and A = Y M_pi Y^T over the box,
+    // M_pi^-1 K = Y^T A^-1 (Y K), so sigma_max <= ||Y|| ||Y K|| / lambda_min(A) (lambdaMinRelative's
+    // scaling: K's rows along the shoulder are no longer multiplied by the wrist's 1 / lambda_min)
+    Eigen::MatrixXd Mm = midpoints(Mpi_c);
+    Mm = 0.5 * (Mm + Mm.transpose());
+    const Eigen::LLT<Eigen::MatrixXd> llt(Mm);
+    if (llt.info() == Eigen::Success) {
+      const Eigen::MatrixXd Y = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
+      if (Y.allFinite()) {
+        const IMatrix Yi = toInterval(Y);
+        const double lA = symmetricEigenvalueBounds(mul(mul(Yi, Mpi.value), toInterval(Eigen::MatrixXd(Y.transpose())))).min_lower;
+        if (lA > 0.0) {
+          const double lYY = symmetricEigenvalueBounds(mul(toInterval(Eigen::MatrixXd(Y.transpose())), Yi)).max_upper;
+          const Interval alt = sqrt_nonneg(Interval(lYY)) * sigmaMaxBracket(mul(Yi, K)) / Interval(lA);
+          if (std::isfinite(alt.hi())) kmax = std::min(kmax, alt.hi());
+        }
+      }
+    }
+  }
+  return (sigmaMaxBracket(Xc) + Interval(kmax)).hi();
 }
 }  // namespace
 
