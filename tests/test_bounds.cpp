@@ -788,37 +788,45 @@ TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest m
   }
 }
 
+// The PUMA's alpha_M2 over boxes of half-width h in the angles (clipped to the joint limits; the
+// parameters whole) around `count` configurations of W: every finite bound must hold `samples`
+// random points of its box (half of them at the lightest payload, where the worst case lies)
+// and, where `within` > 0, lie within that factor of their maximum. Returns how many bounds
+// were finite.
+static int pumaM2BoxesHold(double h, int count, unsigned seed_w, unsigned seed, int samples, double within) {
+  const Setup s("data/problems/puma560.yaml");
+  const QuantityKind k = QuantityKind::AlphaM2;
+  const VecX<Interval> D = domainBox(s.bp, k);
+  const VariableLayout L = layoutOf(s.bp, k);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int finite = 0;
+  for (const Eigen::VectorXd& q : sampleW(s.w, count, seed_w)) {
+    VecX<Interval> b = D;
+    for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - h), std::min(D(i).hi(), q(i) + h));
+    const double up = upperOverBox(s.bp, k, b);
+    if (!std::isfinite(up)) continue;
+    ++finite;
+    double vmax = 0.0;
+    for (int j = 0; j < samples; ++j) {
+      Eigen::VectorXd z(D.size());
+      for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
+      if (j % 2 == 0) z(L.n + s.u.payloadMass()) = 0.0;
+      vmax = std::max(vmax, quantityAt(s.bp, k, z));
+    }
+    INFO("theta " << q.transpose() << ": upper " << up << ", sampled max " << vmax);
+    CHECK(vmax <= up);
+    if (within > 0.0) CHECK(up <= within * vmax);
+  }
+  return finite;
+}
+
 TEST_CASE("alpha_M2 of the 6-joint arm: the deflated eigenvalue bound is finite on small boxes and holds", "[bounds][soundness]") {
   // The PUMA's M has eigenvalues from about 3 down to 4e-5 (the flange's inertia about its
   // axis): one absolute perturbation radius over M's trailing block never proves lambda_min > 0
   // on a box wider than about 1e-4 rad. Bounding it direction by direction (deflation) does at
   // 0.04 rad, and close to the value.
-  const Setup s("data/problems/puma560.yaml");
-  const QuantityKind k = QuantityKind::AlphaM2;
-  const VecX<Interval> D = domainBox(s.bp, k);
-  const VariableLayout L = layoutOf(s.bp, k);
-  std::mt19937 rng(23);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  int finite = 0, total = 0;
-  for (const Eigen::VectorXd& q : sampleW(s.w, 12, 29)) {
-    VecX<Interval> b = D;
-    for (int i = 0; i < L.n; ++i) b(i) = Interval(q(i) - 0.02, q(i) + 0.02);
-    const double up = upperOverBox(s.bp, k, b);
-    ++total;
-    if (!std::isfinite(up)) continue;
-    ++finite;
-    double vmax = 0.0;
-    for (int j = 0; j < 300; ++j) {
-      Eigen::VectorXd z(D.size());
-      for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
-      if (j % 2 == 0) z(L.n + s.u.payloadMass()) = 0.0;  // the lightest payload, where the worst case lies
-      vmax = std::max(vmax, quantityAt(s.bp, k, z));
-    }
-    INFO("theta " << q.transpose() << ": upper " << up << ", sampled max " << vmax);
-    CHECK(vmax <= up);
-    CHECK(up <= 1.01 * vmax);
-  }
-  CHECK(finite == total);
+  CHECK(pumaM2BoxesHold(0.02, 12, 29, 23, 300, 1.01) == 12);
 }
 
 TEST_CASE("alpha_M2 of the 6-joint arm: the relative (congruence) bound proves lambda_min > 0 on wide boxes and holds",
@@ -828,33 +836,9 @@ TEST_CASE("alpha_M2 of the 6-joint arm: the relative (congruence) bound proves l
   // of these boxes had a finite bound before lambdaMinRelative). Measured against the diagonal
   // of its rows and columns (X M X^T, X the inverse Cholesky factor at the centre), the variation
   // is below 1 on most of them.
-  const Setup s("data/problems/puma560.yaml");
-  const QuantityKind k = QuantityKind::AlphaM2;
-  const VecX<Interval> D = domainBox(s.bp, k);
-  const VariableLayout L = layoutOf(s.bp, k);
-  std::mt19937 rng(31);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  int finite = 0, total = 0;
-  for (const Eigen::VectorXd& q : sampleW(s.w, 24, 37)) {
-    VecX<Interval> b = D;
-    for (int i = 0; i < L.n; ++i)
-      b(i) = Interval(std::max(D(i).lo(), q(i) - 0.2), std::min(D(i).hi(), q(i) + 0.2));
-    const double up = upperOverBox(s.bp, k, b);
-    ++total;
-    if (!std::isfinite(up)) continue;
-    ++finite;
-    double vmax = 0.0;
-    for (int j = 0; j < 400; ++j) {
-      Eigen::VectorXd z(D.size());
-      for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
-      if (j % 2 == 0) z(L.n + s.u.payloadMass()) = 0.0;  // the lightest payload, where the worst case lies
-      vmax = std::max(vmax, quantityAt(s.bp, k, z));
-    }
-    INFO("theta " << q.transpose() << ": upper " << up << ", sampled max " << vmax);
-    CHECK(vmax <= up);
-  }
-  INFO(finite << " of " << total << " boxes with a finite bound");
-  CHECK(2 * finite >= total);
+  const int finite = pumaM2BoxesHold(0.2, 24, 37, 31, 400, 0.0);
+  INFO(finite << " of 24 boxes with a finite bound");
+  CHECK(2 * finite >= 24);
 }
 
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
