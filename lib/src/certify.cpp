@@ -1817,12 +1817,15 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
     if (llt.info() == Eigen::Success) {
       const Eigen::MatrixXd Y = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
       if (Y.allFinite()) {
-        const IMatrix Yi = toInterval(Y);
-        const double lA = symmetricEigenvalueBounds(mul(mul(Yi, Mpi.value), toInterval(Eigen::MatrixXd(Y.transpose())))).min_lower;
-        if (lA > 0.0) {
-          const double lYY = symmetricEigenvalueBounds(mul(toInterval(Eigen::MatrixXd(Y.transpose())), Yi)).max_upper;
-          const Interval alt = sqrt_nonneg(Interval(lYY)) * sigmaMaxBracket(mul(Yi, K)) / Interval(lA);
-          if (std::isfinite(alt.hi())) kmax = std::min(kmax, alt.hi());
+        try {  // InconclusiveBound: keep the first bound
+          const IMatrix Yi = toInterval(Y);
+          const double lA = symmetricEigenvalueBounds(mul(mul(Yi, Mpi.value), toInterval(Eigen::MatrixXd(Y.transpose())))).min_lower;
+          if (lA > 0.0) {
+            const double lYY = symmetricEigenvalueBounds(mul(toInterval(Eigen::MatrixXd(Y.transpose())), Yi)).max_upper;
+            const Interval alt = sqrt_nonneg(Interval(lYY)) * sigmaMaxBracket(mul(Yi, K)) / Interval(lA);
+            if (std::isfinite(alt.hi())) kmax = std::min(kmax, alt.hi());
+          }
+        } catch (const std::domain_error&) {
         }
       }
     }
@@ -1932,8 +1935,11 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         const Centred ct = centredOffsets(box);
         std::vector<IMatrix> DM(D.size());
         for (size_t i = 0; i < D.size(); ++i) DM[i] = -D[i];
-        const double lmin = lambdaMinRelative(IMatrix(-gMatrix<Interval>(p, k, L, ct.C)), IMatrix(-Gbox), DM, ct.T);
-        lam = tighter(lam, -lmin);
+        try {  // no bound from it (an eigensolver that gives up) leaves the deflation its turn
+          const double lmin = lambdaMinRelative(IMatrix(-gMatrix<Interval>(p, k, L, ct.C)), IMatrix(-Gbox), DM, ct.T);
+          lam = tighter(lam, -lmin);
+        } catch (const std::domain_error&) {
+        }
       }
       if (!(phiUpper(phiOf(k), lam) <= enough)) {  // else the first-order bound settles the box
         const Centred ct = centredOffsets(box);
