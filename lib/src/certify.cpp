@@ -791,6 +791,29 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   return r.hi();
 }
 
+// The congruence that lambdaMinRelative and m1Centred scale a symmetric positive definite M by:
+// X the inverse of the floating-point Cholesky factor of M's (symmetrised) midpoint, X and X^T as
+// point interval matrices, and an upper bound on lambda_max(X^T X) = ||X||^2. False where the
+// midpoint is not numerically positive definite or no finite bound forms; any X is exact for
+// the identities that use it, which need only that it is non-singular.
+struct Congruence {
+  IMatrix X, Xt;
+  double lXX;
+};
+bool congruenceOf(const IMatrix& M, Congruence& c) {
+  const Eigen::Index n = M.rows();
+  Eigen::MatrixXd Mm = midpoints(M);
+  Mm = 0.5 * (Mm + Mm.transpose());
+  const Eigen::LLT<Eigen::MatrixXd> llt(Mm);
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd X = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
+  if (!X.allFinite()) return false;
+  c.X = toInterval(X);
+  c.Xt = toInterval(Eigen::MatrixXd(X.transpose()));
+  c.lXX = symmetricEigenvalueBounds(mul(c.Xt, c.X)).max_upper;
+  return c.lXX > 0.0 && std::isfinite(c.lXX);
+}
+
 // A lower bound on lambda_min of every symmetric M over a box, M in Mbox and in Mc + sum_i D_i t_i
 // (t in T), relative to the scale of each direction: for any non-singular point matrix X,
 // M = S A S^T with S = X^-1 and A = X M X^T, and by Ostrowski's theorem lambda_min(M) = theta
@@ -804,29 +827,17 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
 // no positive bound is formed.
 double lambdaMinRelative(const IMatrix& Mc, const IMatrix& Mbox, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
   const Eigen::Index n = Mc.rows();
-  Eigen::MatrixXd Mm = midpoints(Mc);
-  Mm = 0.5 * (Mm + Mm.transpose());
-  const Eigen::LLT<Eigen::MatrixXd> llt(Mm);
-  if (llt.info() != Eigen::Success) return -kInf;
-  const Eigen::MatrixXd X = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
-  if (!X.allFinite()) return -kInf;
-  const IMatrix Xi = toInterval(X), XiT = toInterval(Eigen::MatrixXd(X.transpose()));
-  IMatrix A = mul(mul(Xi, Mbox), XiT);  // the natural enclosure, met with the mean-value one
-  const IMatrix Ac = mul(mul(Xi, Mc), XiT);
-  IMatrix Amv = Ac;
-  std::vector<IMatrix> DA(D.size());
+  Congruence c;
+  if (!congruenceOf(Mc, c)) return -kInf;
+  IMatrix A = mul(mul(c.X, Mbox), c.Xt);  // the natural enclosure, met with the mean-value one
+  IMatrix Amv = mul(mul(c.X, Mc), c.Xt);
   for (size_t i = 0; i < D.size(); ++i)
-    if (!isZero(T(i))) {
-      DA[i] = mul(mul(Xi, D[i]), XiT);
-      Amv += DA[i] * T(i);
-    }
+    if (!isZero(T(i))) Amv += mul(mul(c.X, D[i]), c.Xt) * T(i);
   for (Eigen::Index a = 0; a < n; ++a)
     for (Eigen::Index b = 0; b < n; ++b) A(a, b) = meet(A(a, b), Amv(a, b));
-  const double lA = symmetricEigenvalueBounds(A).min_lower;
+  const double lA = symmetricEigenvalueBounds(A).min_lower;  // proves X non-singular when > 0
   if (!(lA > 0.0)) return -kInf;
-  const double lXX = symmetricEigenvalueBounds(mul(XiT, Xi)).max_upper;
-  if (!(lXX > 0.0) || !std::isfinite(lXX)) return -kInf;
-  return (Interval(lA) / Interval(lXX)).lo();
+  return (Interval(lA) / Interval(c.lXX)).lo();
 }
 
 Eigen::VectorXd centre(const VecX<Interval>& b) {
@@ -1807,28 +1818,19 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
       for (Eigen::Index b = 0; b < n; ++b) K(a, b) += (Mbar.D[i](a, b) - DpW(a, b)) * ct.T(i);
   }
   double kmax = (sigmaMaxBracket(K) / Interval(lmin)).hi();  // sigma_max(M_pi(z)^-1 K) <= ||K|| / lambda_min
-  {
-    // or, with Y the inverse Cholesky factor of M_pi(c)'s midpoint and A = Y M_pi Y^T over the box,
-    // M_pi^-1 K = Y^T A^-1 (Y K), so sigma_max <= ||Y|| ||Y K|| / lambda_min(A) (lambdaMinRelative's
-    // scaling: K's rows along the shoulder are no longer multiplied by the wrist's 1 / lambda_min)
-    Eigen::MatrixXd Mm = midpoints(Mpi_c);
-    Mm = 0.5 * (Mm + Mm.transpose());
-    const Eigen::LLT<Eigen::MatrixXd> llt(Mm);
-    if (llt.info() == Eigen::Success) {
-      const Eigen::MatrixXd Y = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
-      if (Y.allFinite()) {
-        try {  // InconclusiveBound: keep the first bound
-          const IMatrix Yi = toInterval(Y);
-          const double lA = symmetricEigenvalueBounds(mul(mul(Yi, Mpi.value), toInterval(Eigen::MatrixXd(Y.transpose())))).min_lower;
-          if (lA > 0.0) {
-            const double lYY = symmetricEigenvalueBounds(mul(toInterval(Eigen::MatrixXd(Y.transpose())), Yi)).max_upper;
-            const Interval alt = sqrt_nonneg(Interval(lYY)) * sigmaMaxBracket(mul(Yi, K)) / Interval(lA);
-            if (std::isfinite(alt.hi())) kmax = std::min(kmax, alt.hi());
-          }
-        } catch (const std::domain_error&) {
-        }
+  // or, with Y the congruence of M_pi(c) and A = Y M_pi Y^T over the box, M_pi^-1 K = Y^T A^-1 (Y K),
+  // so sigma_max <= ||Y|| ||Y K|| / lambda_min(A) (lambdaMinRelative's scaling: K's rows along the
+  // shoulder are no longer multiplied by the wrist's 1 / lambda_min)
+  try {  // InconclusiveBound: keep the first bound
+    Congruence y;
+    if (congruenceOf(Mpi_c, y)) {
+      const double lA = symmetricEigenvalueBounds(mul(mul(y.X, Mpi.value), y.Xt)).min_lower;
+      if (lA > 0.0) {
+        const Interval alt = sqrt_nonneg(Interval(y.lXX)) * sigmaMaxBracket(mul(y.X, K)) / Interval(lA);
+        if (std::isfinite(alt.hi())) kmax = std::min(kmax, alt.hi());
       }
     }
+  } catch (const std::domain_error&) {
   }
   return (sigmaMaxBracket(Xc) + Interval(kmax)).hi();
 }
@@ -1931,20 +1933,18 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           }
         }
       }
-      if (k == QuantityKind::AlphaM2 && n > 1 && !(phiUpper(phiOf(k), lam) <= enough)) {  // G = -M_pi
-        const Centred ct = centredOffsets(box);
-        std::vector<IMatrix> DM(D.size());
-        for (size_t i = 0; i < D.size(); ++i) DM[i] = -D[i];
-        try {  // no bound from it (an eigensolver that gives up) leaves the deflation its turn
-          const double lmin = lambdaMinRelative(IMatrix(-gMatrix<Interval>(p, k, L, ct.C)), IMatrix(-Gbox), DM, ct.T);
-          lam = tighter(lam, -lmin);
-        } catch (const std::domain_error&) {
-        }
-      }
       if (!(phiUpper(phiOf(k), lam) <= enough)) {  // else the first-order bound settles the box
         const Centred ct = centredOffsets(box);
         const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C);
-        lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
+        if (k == QuantityKind::AlphaM2 && n > 1) {  // G = -M_pi: first the relative bound, for wide boxes
+          std::vector<IMatrix> DM(D.size());
+          for (size_t i = 0; i < D.size(); ++i) DM[i] = -D[i];
+          try {  // no bound from it (an eigensolver that gives up) leaves the deflation its turn
+            lam = tighter(lam, -lambdaMinRelative(IMatrix(-Gc), IMatrix(-Gbox), DM, ct.T));
+          } catch (const std::domain_error&) {
+          }
+        }
+        if (!(phiUpper(phiOf(k), lam) <= enough)) lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
       }
     }
   } catch (const std::domain_error&) {
