@@ -793,17 +793,32 @@ TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest m
 // random points of its box (half of them at the lightest payload, where the worst case lies)
 // and, where `within` > 0, lie within that factor of their maximum. Returns how many bounds
 // were finite.
-static int pumaM2BoxesHold(double h, int count, unsigned seed_w, unsigned seed, int samples, double within) {
-  const Setup s("data/problems/puma560.yaml");
-  const QuantityKind k = QuantityKind::AlphaM2;
+// Boxes of half-width h in theta around `count` points of W (clipped to the joint limits) and,
+// where param_h > 0, of param_h times each parameter's range around a random point of Pi (else
+// all of Pi): every finite upper bound of quantity k must hold `samples` random points of its
+// box, half of them with the payload's mass at the end of the box where the quantity is worst
+// (lightest for alpha_M2, heaviest for alpha_M1); with within > 0 it must also be within that
+// factor of the sampled maximum. Returns the number of boxes with a finite bound; `worst` gets
+// the largest upper / sampled maximum.
+static int boxesHold(const char* path, QuantityKind k, double h, int count, unsigned seed_w, unsigned seed, int samples,
+                     double within, double param_h = 0.0, double* worst = nullptr) {
+  const Setup s(path);
   const VecX<Interval> D = domainBox(s.bp, k);
   const VariableLayout L = layoutOf(s.bp, k);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const int mass = L.n + s.u.payloadMass();
   int finite = 0;
+  if (worst) *worst = 0.0;
   for (const Eigen::VectorXd& q : sampleW(s.w, count, seed_w)) {
     VecX<Interval> b = D;
     for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - h), std::min(D(i).hi(), q(i) + h));
+    if (param_h > 0.0)
+      for (int i = L.n; i < D.size(); ++i) {
+        const double w = D(i).hi() - D(i).lo();  // not width(), which rounds up (a fixed parameter: 0)
+        const double c = std::min(D(i).lo() + w * u01(rng), D(i).hi()), r = param_h * w;
+        b(i) = Interval(std::max(D(i).lo(), c - r), std::min(D(i).hi(), c + r));
+      }
     const double up = upperOverBox(s.bp, k, b);
     if (!std::isfinite(up)) continue;
     ++finite;
@@ -811,14 +826,18 @@ static int pumaM2BoxesHold(double h, int count, unsigned seed_w, unsigned seed, 
     for (int j = 0; j < samples; ++j) {
       Eigen::VectorXd z(D.size());
       for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
-      if (j % 2 == 0) z(L.n + s.u.payloadMass()) = 0.0;
+      if (j % 2 == 0) z(mass) = k == QuantityKind::AlphaM1 ? b(mass).hi() : b(mass).lo();
       vmax = std::max(vmax, quantityAt(s.bp, k, z));
     }
-    INFO("theta " << q.transpose() << ": upper " << up << ", sampled max " << vmax);
+    INFO(path << " theta " << q.transpose() << ": upper " << up << ", sampled max " << vmax);
     CHECK(vmax <= up);
     if (within > 0.0) CHECK(up <= within * vmax);
+    if (worst && vmax > 0.0) *worst = std::max(*worst, up / vmax);
   }
   return finite;
+}
+static int pumaM2BoxesHold(double h, int count, unsigned seed_w, unsigned seed, int samples, double within) {
+  return boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM2, h, count, seed_w, seed, samples, within);
 }
 
 TEST_CASE("alpha_M2 of the 6-joint arm: the deflated eigenvalue bound is finite on small boxes and holds", "[bounds][soundness]") {
@@ -839,6 +858,19 @@ TEST_CASE("alpha_M2 of the 6-joint arm: the relative (congruence) bound proves l
   const int finite = pumaM2BoxesHold(0.2, 24, 37, 31, 400, 0.0);
   INFO(finite << " of 24 boxes with a finite bound");
   CHECK(2 * finite >= 24);
+}
+
+TEST_CASE("alpha_M1 of the 6-joint arm: the centred solve holds and stays near the sampled maximum", "[bounds][soundness]") {
+  // X(z) = X(c) + M_pi(z)^-1 K(z) with K = O(width) (m1Centred): the interval solve over the box
+  // multiplies only K, so its overestimation is second order in the width. On these 0.025 rad
+  // boxes (parameters: 2.5 % of their ranges) the largest upper / sampled maximum was 1.24
+  // without the solve (norm bounds only) and 1.14 with it.
+  double worst = 0.0;
+  const int finite =
+      boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.0125, 16, 41, 43, 300, 0.0, 0.0125, &worst);
+  INFO(finite << " of 16 boxes finite; largest upper / sampled max " << worst);
+  CHECK(finite == 16);
+  CHECK(worst <= 1.19);
 }
 
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {

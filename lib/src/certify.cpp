@@ -1788,7 +1788,8 @@ double sigmaMaxDeltaM(const BoundsProblem& p, const VariableLayout& L, const Vec
 //   K(z) = [M-bar(z) - M-bar(c)] - [M_pi(z) - M_pi(c)] W,   W = M_pi(c)^-1 M-bar(c),
 // and by the mean-value theorem K(z) lies in sum_i (z_i - c_i) (dM-bar/dz_i - dM_pi/dz_i W) with the
 // derivatives enclosed over the box. So sigma_max(X(z)) <= sigma_max(X(c)) + sigma_max(K) / lmin:
-// first order in the width, but with a small constant where the ratio bound is O(1).
+// first order in the width, but with a small constant where the ratio bound is O(1). Also
+// sigma_max(X(z)) <= sigma_max(X(c) + E) with E the interval solve of M_pi(box) E = K (below).
 double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, double lmin) {
   const int N = L.size();
   const DualSlots slots = dualSlots(L, box);
@@ -1832,7 +1833,18 @@ double m1Centred(const BoundsProblem& p, const VariableLayout& L, const VecX<Int
     }
   } catch (const std::domain_error&) {
   }
-  return (sigmaMaxBracket(Xc) + Interval(kmax)).hi();
+  double bound = (sigmaMaxBracket(Xc) + Interval(kmax)).hi();
+  // or X(z) in X(c) + M_pi^-1 K, the solve over the box (solvePreconditioned: the scale of each
+  // direction is kept) applied to K, which is O(width): the solve's overestimation then costs
+  // O(width^2) instead of multiplying the whole of M-bar - M_pi, as the direct enclosure does
+  try {
+    IMatrix E = solvePreconditioned<Interval>(Mpi.value, K);
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index b = 0; b < n; ++b) E(a, b) += Xc(a, b);
+    bound = std::min(bound, sigmaMaxBracket(E).hi());
+  } catch (const std::domain_error&) {  // M_pi not proved regular over the box: the bounds above
+  }
+  return bound;
 }
 }  // namespace
 
