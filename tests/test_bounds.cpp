@@ -788,17 +788,12 @@ TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest m
   }
 }
 
-// The PUMA's alpha_M2 over boxes of half-width h in the angles (clipped to the joint limits; the
-// parameters whole) around `count` configurations of W: every finite bound must hold `samples`
-// random points of its box (half of them at the lightest payload, where the worst case lies)
-// and, where `within` > 0, lie within that factor of their maximum. Returns how many bounds
-// were finite.
-// Boxes of half-width h in theta around `count` points of W (clipped to the joint limits) and,
-// where param_h > 0, of param_h times each parameter's range around a random point of Pi (else
-// all of Pi): every finite upper bound of quantity k must hold `samples` random points of its
-// box, half of them with the payload's mass at the end of the box where the quantity is worst
-// (lightest for alpha_M2, heaviest for alpha_M1); with within > 0 it must also be within that
-// factor of the sampled maximum. Returns the number of boxes with a finite bound; `worst` gets
+// Quantity k over boxes of half-width h in the angles around `count` configurations of W
+// (clipped to the joint limits) and, where param_h > 0, of param_h times each parameter's range
+// around a random point of Pi (else all of Pi): every finite upper bound must hold `samples`
+// random points of its box, half of them with the payload's mass at one end of the box (the
+// lightest for alpha_M2, where its worst case lies; the heaviest for alpha_M1, where it tends to
+// be largest); with within > 0 it must also be within that factor of the sampled maximum. Returns the number of boxes with a finite bound; `worst` gets
 // the largest upper / sampled maximum.
 static int boxesHold(const char* path, QuantityKind k, double h, int count, unsigned seed_w, unsigned seed, int samples,
                      double within, double param_h = 0.0, double* worst = nullptr) {
@@ -836,16 +831,13 @@ static int boxesHold(const char* path, QuantityKind k, double h, int count, unsi
   }
   return finite;
 }
-static int pumaM2BoxesHold(double h, int count, unsigned seed_w, unsigned seed, int samples, double within) {
-  return boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM2, h, count, seed_w, seed, samples, within);
-}
 
 TEST_CASE("alpha_M2 of the 6-joint arm: the deflated eigenvalue bound is finite on small boxes and holds", "[bounds][soundness]") {
   // The PUMA's M has eigenvalues from about 3 down to 4e-5 (the flange's inertia about its
   // axis): one absolute perturbation radius over M's trailing block never proves lambda_min > 0
   // on a box wider than about 1e-4 rad. Bounding it direction by direction (deflation) does at
   // 0.04 rad, and close to the value.
-  CHECK(pumaM2BoxesHold(0.02, 12, 29, 23, 300, 1.01) == 12);
+  CHECK(boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM2, 0.02, 12, 29, 23, 300, 1.01) == 12);
 }
 
 TEST_CASE("alpha_M2 of the 6-joint arm: the relative (congruence) bound proves lambda_min > 0 on wide boxes and holds",
@@ -855,7 +847,7 @@ TEST_CASE("alpha_M2 of the 6-joint arm: the relative (congruence) bound proves l
   // of these boxes had a finite bound before lambdaMinRelative). Measured against the diagonal
   // of its rows and columns (X M X^T, X the inverse Cholesky factor at the centre), the variation
   // is below 1 on most of them.
-  const int finite = pumaM2BoxesHold(0.2, 24, 37, 31, 400, 0.0);
+  const int finite = boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM2, 0.2, 24, 37, 31, 400, 0.0);
   INFO(finite << " of 24 boxes with a finite bound");
   CHECK(2 * finite >= 24);
 }
