@@ -793,7 +793,8 @@ TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest m
 // around a random point of Pi (else all of Pi): every finite upper bound must hold `samples`
 // random points of its box, half of them with the payload's mass at one end of the box (the
 // lightest for alpha_M2, where its worst case lies; the heaviest for alpha_M1, where it tends to
-// be largest); with within > 0 it must also be within that factor of the sampled maximum. Returns the number of boxes with a finite bound; `worst` gets
+// be largest; no such points without a payload); with within > 0 it must also be within that
+// factor of the sampled maximum. Returns the number of boxes with a finite bound; `worst` gets
 // the largest upper / sampled maximum.
 static int boxesHold(const char* path, QuantityKind k, double h, int count, unsigned seed_w, unsigned seed, int samples,
                      double within, double param_h = 0.0, double* worst = nullptr) {
@@ -802,7 +803,7 @@ static int boxesHold(const char* path, QuantityKind k, double h, int count, unsi
   const VariableLayout L = layoutOf(s.bp, k);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  const int mass = L.n + s.u.payloadMass();
+  const int mass = s.u.payloadMass() >= 0 ? L.n + s.u.payloadMass() : -1;  // its index in z, or -1
   int finite = 0;
   if (worst) *worst = 0.0;
   for (const Eigen::VectorXd& q : sampleW(s.w, count, seed_w)) {
@@ -821,7 +822,7 @@ static int boxesHold(const char* path, QuantityKind k, double h, int count, unsi
     for (int j = 0; j < samples; ++j) {
       Eigen::VectorXd z(D.size());
       for (int i = 0; i < D.size(); ++i) z(i) = b(i).lo() + (b(i).hi() - b(i).lo()) * u01(rng);
-      if (j % 2 == 0) z(mass) = k == QuantityKind::AlphaM1 ? b(mass).hi() : b(mass).lo();
+      if (mass >= 0 && j % 2 == 0) z(mass) = k == QuantityKind::AlphaM1 ? b(mass).hi() : b(mass).lo();
       vmax = std::max(vmax, quantityAt(s.bp, k, z));
     }
     INFO(path << " theta " << q.transpose() << ": upper " << up << ", sampled max " << vmax);
