@@ -545,6 +545,139 @@ TEST_CASE("alpha_dC's enclosures hold around its worst case", "[bounds][soundnes
   CHECK(checked > 500);
 }
 
+// alpha_dC over wide boxes of theta with the whole speed ball: the ball bound (upperDcInner's
+// ballBound) takes the quadratic part of C-bar - C over the ball, where the sub-boxes' bounds
+// took it over the ball's bounding box. Every bound must hold points of the box in W x V x Pi
+// (half of them on the speed sphere, most parameters at a vertex); on the PUMA the geometric
+// mean of upper / sampled maximum is also bounded (TIGHT below), and the bound without the ball
+// part fails that.
+static double dcWideBoxesHold(const char* path, double h, int count, unsigned seed, long* checked) {
+  const Setup s(path);
+  const QuantityKind k = QuantityKind::AlphaDC;
+  const VariableLayout L = layoutOf(s.bp, k);
+  const VecX<Interval> D = domainBox(s.bp, k);
+  const double R = s.bp.workspace->maxJointSpeed();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> g01(0.0, 1.0);
+  double log_ratio = 0.0;
+  int used = 0;
+  for (const Eigen::VectorXd& q : sampleW(s.w, count, seed)) {
+    VecX<Interval> b = D;  // the whole speed ball and parameter box
+    for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - h), std::min(D(i).hi(), q(i) + h));
+    const double up = upperOverBox(s.bp, k, b);
+    REQUIRE(std::isfinite(up));
+    double vmax = 0.0;
+    for (int j = 0; j < 400; ++j) {
+      Eigen::VectorXd z(L.size());
+      for (int i = 0; i < L.n; ++i) z(i) = b(i).lo() + b(i).width() * u01(rng);
+      Eigen::VectorXd u(L.nv);
+      for (int i = 0; i < L.nv; ++i) u(i) = g01(rng);
+      const double r = j % 2 == 0 ? R * (1.0 - 1e-15) : R * std::pow(u01(rng), 1.0 / L.nv);  // on the sphere, or in the ball
+      z.segment(L.n, L.nv) = u * (r / u.norm());
+      for (int i = L.n + L.nv; i < L.size(); ++i)
+        z(i) = u01(rng) < 0.7 ? (u01(rng) < 0.5 ? D(i).lo() : D(i).hi()) : D(i).lo() + (D(i).hi() - D(i).lo()) * u01(rng);
+      if (!inDomain(s.bp, k, z)) continue;
+      ++*checked;
+      const double v = quantityAt(s.bp, k, z);
+      INFO(path << " theta " << q.transpose() << ": upper " << up);
+      CHECK(v <= up);
+      vmax = std::max(vmax, v);
+    }
+    if (vmax > 0.0) {
+      log_ratio += std::log(up / vmax);
+      ++used;
+    }
+  }
+  REQUIRE(used > 0);
+  return std::exp(log_ratio / used);
+}
+
+// The speeds that maximise alpha_dC's norm at z (theta and pi fixed) on the speed sphere: projected
+// gradient ascent (central differences, backtracking) from random directions. A lower bound of
+// the maximum over the ball, close to it, where random directions fall short in 6 dimensions.
+static double dcSpeedAscent(const BoundsProblem& bp, const VariableLayout& L, Eigen::VectorXd z, std::mt19937& rng) {
+  const QuantityKind k = QuantityKind::AlphaDC;
+  const double R = bp.workspace->maxJointSpeed() * (1.0 - 1e-12);
+  std::normal_distribution<double> g01(0.0, 1.0);
+  auto at = [&](Eigen::VectorXd u) {
+    z.segment(L.n, L.nv) = u * (R / u.norm());
+    return quantityAt(bp, k, L, z);
+  };
+  double best = 0.0;
+  for (int start = 0; start < 6; ++start) {
+    Eigen::VectorXd u(L.nv);
+    for (int i = 0; i < L.nv; ++i) u(i) = g01(rng);
+    u.normalize();
+    double f = at(u), step = 0.5;
+    for (int it = 0; it < 60 && step > 1e-9; ++it) {
+      Eigen::VectorXd g(L.nv);
+      for (int i = 0; i < L.nv; ++i) {
+        Eigen::VectorXd a = u, b = u;
+        a(i) += 1e-6;
+        b(i) -= 1e-6;
+        g(i) = (at(a) - at(b)) / 2e-6;
+      }
+      g -= u.dot(g) * u;  // along the sphere
+      if (g.norm() == 0.0) break;
+      Eigen::VectorXd t = (u + step * g / g.norm()).normalized();
+      const double ft = at(t);
+      if (ft > f) {
+        u = t;
+        f = ft;
+        step *= 1.5;
+      } else {
+        step *= 0.5;
+      }
+    }
+    best = std::max(best, f);
+  }
+  return best;
+}
+
+// Narrow boxes of theta, each with the whole speed ball and a point of the parameters (the
+// payload's heaviest end, where alpha_dC is largest): the bound of the gravity part is then
+// nearly exact and the speeds' part decides, so a ball bound that dropped or shrank one of its
+// speed terms falls below the maximum over the sphere at the box's centre, which the ascent finds.
+static void dcNarrowBoxesHold(const char* path, double h, int count, unsigned seed) {
+  const Setup s(path);
+  const QuantityKind k = QuantityKind::AlphaDC;
+  const VariableLayout L = layoutOf(s.bp, k);
+  const VecX<Interval> D = domainBox(s.bp, k);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (const Eigen::VectorXd& q : sampleW(s.w, count, seed)) {
+    Eigen::VectorXd z(L.size());
+    z.head(L.n) = q;
+    z.segment(L.n, L.nv).setZero();
+    for (int i = L.n + L.nv; i < L.size(); ++i) z(i) = u01(rng) < 0.5 ? D(i).lo() : D(i).hi();
+    if (s.u.payloadMass() >= 0) z(L.n + L.nv + s.u.payloadMass()) = D(L.n + L.nv + s.u.payloadMass()).hi();
+    VecX<Interval> b = D;
+    for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - h), std::min(D(i).hi(), q(i) + h));
+    for (int i = L.n + L.nv; i < L.size(); ++i) b(i) = Interval(z(i));
+    const double up = upperOverBox(s.bp, k, b);
+    const double v = dcSpeedAscent(s.bp, L, z, rng);
+    INFO(path << " theta " << q.transpose() << ": upper " << up << ", ascent " << v << ", at rest "
+              << quantityAt(s.bp, k, L, z));
+    CHECK(v <= up);
+  }
+}
+
+TEST_CASE("alpha_dC's bound over the speed ball holds on narrow boxes at the maximising speeds", "[bounds][soundness]") {
+  dcNarrowBoxesHold("data/problems/puma560.yaml", 0.002, 10, 51);
+  dcNarrowBoxesHold("data/problems/elbow3.yaml", 0.002, 10, 53);
+}
+
+TEST_CASE("alpha_dC's bound over the speed ball holds on wide boxes and stays near the sampled maximum", "[bounds][soundness]") {
+  long checked = 0;
+  const double puma = dcWideBoxesHold("data/problems/puma560.yaml", 0.1, 12, 41, &checked);
+  const double elbow = dcWideBoxesHold("data/problems/elbow3.yaml", 0.15, 12, 43, &checked);  // friction, a link mass
+  dcWideBoxesHold("data/problems/panda.yaml", 0.02, 6, 47, &checked);  // friction, 6 joints
+  INFO("upper / sampled maximum, geometric mean: PUMA " << puma << ", elbow3 " << elbow);
+  CHECK(checked > 5000);
+  CHECK(puma <= 1.4);  // 1.24 with the ball bound, 1.62 without
+}
+
 TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the last axis: the enclosures hold",
           "[bounds][soundness]") {
   // The PUMA with its flange frame (the tip) moved off joint 6's axis: C-bar - C_pi still does not

@@ -1521,13 +1521,199 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     int bv = 0;
     unsigned fv = 0;
     double upper = kInf, smear_theta = 0.0, smear_speed = 0.0, point = -kInf;
-    int split_speed = -1, split_theta = -1;
+    double ball = kInf;  // ballBound of its body vertex: holds for every sub-box
+    int split_speed = -1, split_theta = -1, ball_split = -1;
     Eigen::VectorXd sp;  // the point evaluated (in V and in S), or empty
     bool operator<(const Sub& o) const { return upper < o.upper; }
   };
   std::vector<int> fricRel;  // friction vertex dims within pi
   for (int i : fricV) fricRel.push_back(i - L.n - L.nv);
   auto piOf = [&](int bv, unsigned fv) { return vertexOf(bodyPi[bv], fricRel, fv); };
+  // sup of ||v||^2 over the sub-box's part in W, for v given by its value vc at the centre and
+  // its duals vd over the sub-box (slots: the speeds, then the offsets of th; offs[q] the
+  // sub-box's offset from the centre along slot q): the mean-value bound of ||v||^2 - lambda h
+  // with h one of W's constraints (h <= 0 on W, so this bounds ||v||^2 over the box's part in W
+  // for any lambda >= 0; lambda = 0: none), lambda chosen to cancel the gradient along h's: a box
+  // across W's boundary, where the worst case sits, then loses the first-order excess of its
+  // part outside W. Also the smears (|dq| |offset| summed over the speed and the theta slots)
+  // of the bound used, with the slot of the largest of each, and v's enclosure.
+  struct SqBound {
+    double u = kInf, sm_speed = 0.0, sm_theta = 0.0;
+    int sp_speed = -1, sp_theta = -1;
+    VecX<Interval> v;
+    std::vector<double> sm;  // the smear of each slot
+  };
+  auto sqNormBound = [&](const VecX<Interval>& vc, const VecX<IDual>& vd, const std::vector<Interval>& offs) {
+    SqBound r;
+    Interval first(0.0), g2(0.0);
+    r.v.resize(n);
+    for (int j = 0; j < n; ++j) {
+      Interval mv = vc(j);
+      for (int q = 0; q < cnt; ++q) mv += vd(j).deriv(q) * offs[q];
+      r.v(j) = meet(mv, vd(j).v);
+      first += sqr(Interval(r.v(j).mag()));
+      g2 += sqr(vc(j));
+    }
+    std::vector<Interval> dgs(cnt);
+    for (int q = 0; q < cnt; ++q) {
+      dgs[q] = Interval(0.0);
+      if (isZero(offs[q])) continue;
+      for (int j = 0; j < n; ++j) dgs[q] += Interval(2.0) * r.v(j) * vd(j).deriv(q);
+    }
+    r.u = std::isnan(first.hi()) ? kInf : first.hi();  // NaN: no bound
+    std::vector<std::vector<double>> mus{std::vector<double>(active.size(), 0.0)};  // first: none
+    if (!active.empty()) {
+      std::vector<double> gz(box.size(), 0.0);
+      for (int s2 = 0; s2 < ns; ++s2) gz[th[s2]] = dgs[n + s2].mid();
+      std::vector<bool> use(box.size(), false);
+      for (int s2 = 0; s2 < ns; ++s2) use[th[s2]] = true;
+      for (auto& mu : multiplierCandidates(gz, active, use)) mus.push_back(std::move(mu));
+    }
+    for (size_t c = 0; c < mus.size(); ++c) {
+      Interval b = g2;
+      for (size_t a = 0; a < active.size(); ++a)
+        if (mus[c][a] > 0.0) b -= Interval(mus[c][a]) * active[a].hc;
+      double s_sp = 0.0, s_th = 0.0, m_sp = -1.0, m_th = -1.0;
+      int p_sp = -1, p_th = -1;
+      std::vector<double> sms(cnt, 0.0);
+      for (int q = 0; q < cnt; ++q) {
+        if (isZero(offs[q])) continue;
+        Interval dq = dgs[q];
+        if (q >= n)
+          for (size_t a = 0; a < active.size(); ++a)
+            if (mus[c][a] > 0.0) dq -= Interval(mus[c][a]) * active[a].dh[th[q - n]];
+        b += dq * offs[q];
+        const double sm = dq.mag() * offs[q].mag();
+        sms[q] = sm;
+        if (q < n) {
+          s_sp += sm;
+          if (sm > m_sp) m_sp = sm, p_sp = q;
+        } else {
+          s_th += sm;
+          if (sm > m_th) m_th = sm, p_th = th[q - n];
+        }
+      }
+      if (c == 0 || b.hi() < r.u) {
+        r.u = std::min(r.u, b.hi());
+        r.sm_speed = s_sp;
+        r.sm_theta = s_th;
+        r.sp_speed = p_sp;
+        r.sp_theta = p_th;
+        r.sm = std::move(sms);
+      }
+    }
+    return r;
+  };
+  // sup of ||v|| over the box's part in W x V (the whole ball ||theta_dot|| <= R, not a sub-box
+  // of it) for one vertex of the body parameters (its expansion E, its parameters pif), from
+  // v = a + L theta_dot + Q[theta_dot, theta_dot]: a = g - c sign (gravity, and Coulomb friction
+  // on one branch of its law), L = -diag(viscous) (friction acts joint by joint), Q_j the
+  // symmetric matrix of the c_ab of output j. Expanding ||v||^2:
+  //   ||a||^2                                      the mean-value bound above, without speed slots
+  // + 2 a^T L theta_dot                            <= 2 R ||a o viscous||
+  // + theta_dot^T (2 sum_j a_j Q_j) theta_dot      <= R^2 max(0, lambda_max)
+  // + ||L theta_dot + Q[theta_dot, theta_dot]||^2  <= (R max |viscous| + R^2 sqrt(sum_j ||Q_j||^2))^2
+  // with a and Q_j enclosed over the box, the friction parameters over their ranges, lambda_max
+  // by the smaller of Weyl's bound and the mean-value form's (lambdaMaxSecondOrder) and ||Q_j||
+  // by Weyl's. Only the branches sign = +-1 are taken: each bounds its smooth function over the
+  // whole ball, and at rest (sign 0) v is their midpoint, so its norm is at most the larger.
+  // Why: the sub-boxes' bounds take the speeds as a box, whose corners lie at sqrt(n) R, and
+  // their quadratic part over the box costs up to n times its part over the ball; on wide boxes
+  // of theta, where no speed is split, that swamped the bound (PUMA: the speeds change alpha_dC
+  // by a few per cent near its worst case, and this part doubled the bound). `split` gets the
+  // angle to bisect for this bound.
+  auto ballBound = [&](const DcExpansion& E, const VecX<Interval>& pif, int& split) -> double {
+    try {
+      // Q_j over the box, at the centre, and its derivatives along the slots (c_ab split
+      // between (a, b) and (b, a))
+      auto symmetricOf = [&](auto coef) {
+        std::vector<IMatrix> out(n, IMatrix(n, n));
+        for (int k = 0; k < np; ++k) {
+          const int a = pairs[k].first, b = pairs[k].second;
+          for (int j = 0; j < n; ++j) {
+            const Interval c = coef(k, j);
+            out[j](a, b) = a == b ? c : Interval(0.5) * c;
+            out[j](b, a) = out[j](a, b);
+          }
+        }
+        return out;
+      };
+      const std::vector<IMatrix> Q = symmetricOf([&](int k, int j) { return E.cbox[k](j); });
+      const std::vector<IMatrix> Qc = symmetricOf([&](int k, int j) { return E.c[k](j); });
+      std::vector<std::vector<IMatrix>> dQ(ns);  // [slot][j]
+      for (int s = 0; s < ns; ++s) dQ[s] = symmetricOf([&](int k, int j) { return E.dc[k][s](j); });
+      VecX<Interval> T(ns);
+      for (int s = 0; s < ns; ++s) T(s) = ct.T(th[s]);
+      Interval qn2(0.0);
+      for (int j = 0; j < n; ++j) {
+        const EigenvalueBounds eb = symmetricEigenvalueBounds(Q[j]);
+        qn2 += sqr(Interval(std::max(std::fabs(eb.min_lower), std::fabs(eb.max_upper))));
+      }
+      const Eigen::VectorXd no_sign = Eigen::VectorXd::Zero(n);
+      const VecX<Interval> viscous = p.uncertainty->frictionTorque<Interval>(pif, VecX<Interval>::Constant(n, Interval(1.0)), &no_sign);
+      double vmax = 0.0;
+      for (int j = 0; j < n; ++j) vmax = std::max(vmax, viscous(j).mag());
+      const Interval Ri(R), R2 = sqr(Ri);
+      const Interval quartic = sqr(Ri * Interval(vmax) + R2 * sqrt_nonneg(qn2));
+      std::vector<Interval> offs(cnt, Interval(0.0));
+      for (int s = 0; s < ns; ++s) offs[n + s] = ct.T(th[s]);
+      double worst = -kInf;
+      for (const Eigen::VectorXd& sigma : coulombBranches(p, S0)) {
+        bool rest = false;
+        for (int j : p.uncertainty->frictionJoints()) rest = rest || (sigma(j) == 0.0 && !isZero(S0(j)));
+        if (rest) continue;  // bounded by the branches +-1
+        const VecX<Interval> cs = p.uncertainty->frictionTorque<Interval>(pif, VecX<Interval>::Constant(n, Interval(0.0)), &sigma);
+        VecX<IDual> ad(n);
+        VecX<Interval> ac(n);
+        for (int j = 0; j < n; ++j) {
+          IDual x(E.gbox(j) - cs(j));
+          x.n = cnt;
+          for (int q = 0; q < cnt; ++q) x.d[q] = Interval(0.0);
+          for (int s = 0; s < ns; ++s) x.d[n + s] = E.dg[s](j);
+          ad(j) = x;
+          ac(j) = E.g(j) - cs(j);
+        }
+        const SqBound A = sqNormBound(ac, ad, offs);
+        // P = 2 sum_j a_j Q_j over the box, at the centre, and dP/dz_s = 2 sum_j (da_j/dz_s Q_j + a_j dQ_j/dz_s)
+        Interval lin(0.0);
+        IMatrix P = IMatrix::Constant(n, n, Interval(0.0)), Pc = P;
+        std::vector<IMatrix> dP(ns, P);
+        for (int j = 0; j < n; ++j) {
+          lin += sqr(Interval((A.v(j) * viscous(j)).mag()));
+          const Interval a2 = Interval(2.0) * A.v(j);
+          P += a2 * Q[j];
+          Pc += (Interval(2.0) * ac(j)) * Qc[j];
+          for (int s = 0; s < ns; ++s) dP[s] += (Interval(2.0) * E.dg[s](j)) * Q[j] + a2 * dQ[s][j];
+        }
+        const double cross = std::min(symmetricEigenvalueBounds(P).max_upper, lambdaMaxSecondOrder(Pc, dP, T));
+        const double t = (Interval(A.u) + Interval(2.0) * Ri * sqrt_nonneg(lin) + R2 * Interval(std::max(0.0, cross)) + quartic).hi();
+        if (std::isnan(t)) return kInf;  // no bound from this branch
+        if (t > worst) {
+          worst = t;
+          // the slot whose first-order share of the bound is the largest: ||a||^2's, the cross
+          // term's (R^2 ||dP/dz_s|| |t_s|) and the quartic term's
+          // (2 R^4 sqrt(sum_j ||Q_j||^2) ||dQ/dz_s|| |t_s|, Frobenius norms)
+          double top = 0.0;
+          split = -1;
+          for (int s = 0; s < ns; ++s) {
+            if (isZero(T(s))) continue;
+            double dp = 0.0, dq = 0.0;
+            for (int a = 0; a < n; ++a)
+              for (int b = 0; b < n; ++b) {
+                dp += square(dP[s](a, b).mag());
+                for (int j = 0; j < n; ++j) dq += square(dQ[s][j](a, b).mag());
+              }
+            const double sm = (A.sm.empty() ? 0.0 : A.sm[n + s]) +
+                              T(s).mag() * (R2.hi() * std::sqrt(dp) + 2.0 * R2.hi() * R2.hi() * std::sqrt(qn2.hi() * dq));
+            if (sm > top) top = sm, split = th[s];
+          }
+        }
+      }
+      return phiUpper(Phi::Sqrt, worst);
+    } catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound
+      return kInf;
+    }
+  };
   auto evalSub = [&](Sub& e) {
     const DcExpansion& E = X[e.bv];
     const VecX<Interval> pif = piOf(e.bv, e.fv);
@@ -1575,76 +1761,22 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     for (const Eigen::VectorXd& sigma : coulombBranches(p, e.S)) {
       const VecX<IDual> vd = v0 - p.uncertainty->frictionTorque<IDual>(pid, qd, &sigma);
       const VecX<Interval> vc = vc0 - p.uncertainty->frictionTorque<Interval>(pif, sci, &sigma);
-      Interval first(0.0), g2(0.0);
-      VecX<Interval> v(n);
-      for (int j = 0; j < n; ++j) {
-        Interval mv = vc(j);
-        for (int a = 0; a < n; ++a) mv += vd(j).deriv(a) * (e.S(a) - sci(a));
-        for (int s = 0; s < ns; ++s) mv += vd(j).deriv(n + s) * ct.T(th[s]);
-        v(j) = meet(mv, vd(j).v);
-        first += sqr(Interval(v(j).mag()));
-        g2 += sqr(vc(j));
-      }
-      std::vector<Interval> dgs(cnt), offs(cnt);
-      for (int q = 0; q < cnt; ++q) {
-        offs[q] = q < n ? e.S(q) - sci(q) : ct.T(th[q - n]);
-        dgs[q] = Interval(0.0);
-        if (isZero(offs[q])) continue;
-        for (int j = 0; j < n; ++j) dgs[q] += Interval(2.0) * v(j) * vd(j).deriv(q);
-      }
-      // the mean-value bound of ||v||^2 - lambda h with h one of W's constraints (h <= 0 on W,
-      // so this bounds ||v||^2 over the box's part in W for any lambda >= 0; lambda = 0: none),
-      // lambda chosen to cancel the gradient along h's: a box across W's boundary, where the
-      // worst case sits, then loses the first-order excess of its part outside W
-      double u = std::isnan(first.hi()) ? kInf : first.hi(), sm_speed = 0.0, sm_theta = 0.0;  // NaN: no bound
-      int sp_speed = -1, sp_theta = -1;
-      std::vector<std::vector<double>> mus{std::vector<double>(active.size(), 0.0)};  // first: none
-      if (!active.empty()) {
-        std::vector<double> gz(box.size(), 0.0);
-        for (int s2 = 0; s2 < ns; ++s2) gz[th[s2]] = dgs[n + s2].mid();
-        std::vector<bool> use(box.size(), false);
-        for (int s2 = 0; s2 < ns; ++s2) use[th[s2]] = true;
-        for (auto& mu : multiplierCandidates(gz, active, use)) mus.push_back(std::move(mu));
-      }
-      for (size_t c = 0; c < mus.size(); ++c) {
-        Interval b = g2;
-        for (size_t a = 0; a < active.size(); ++a)
-          if (mus[c][a] > 0.0) b -= Interval(mus[c][a]) * active[a].hc;
-        double s_sp = 0.0, s_th = 0.0, m_sp = -1.0, m_th = -1.0;
-        int p_sp = -1, p_th = -1;
-        for (int q = 0; q < cnt; ++q) {
-          if (isZero(offs[q])) continue;
-          Interval dq = dgs[q];
-          if (q >= n)
-            for (size_t a = 0; a < active.size(); ++a)
-              if (mus[c][a] > 0.0) dq -= Interval(mus[c][a]) * active[a].dh[th[q - n]];
-          b += dq * offs[q];
-          const double sm = dq.mag() * offs[q].mag();
-          if (q < n) {
-            s_sp += sm;
-            if (sm > m_sp) m_sp = sm, p_sp = q;
-          } else {
-            s_th += sm;
-            if (sm > m_th) m_th = sm, p_th = th[q - n];
-          }
-        }
-        if (c == 0 || b.hi() < u) {
-          u = std::min(u, b.hi());
-          sm_speed = s_sp;
-          sm_theta = s_th;
-          sp_speed = p_sp;
-          sp_theta = p_th;
-        }
-      }
-      if (!(u <= best)) {
-        best = u;
-        e.smear_speed = sm_speed;
-        e.smear_theta = sm_theta;
-        e.split_speed = sp_speed;
-        e.split_theta = sp_theta;
+      std::vector<Interval> offs(cnt);
+      for (int q = 0; q < cnt; ++q) offs[q] = q < n ? e.S(q) - sci(q) : ct.T(th[q - n]);
+      const SqBound sb = sqNormBound(vc, vd, offs);
+      if (!(sb.u <= best)) {
+        best = sb.u;
+        e.smear_speed = sb.sm_speed;
+        e.smear_theta = sb.sm_theta;
+        e.split_speed = sb.sp_speed;
+        e.split_theta = sb.sp_theta;
       }
     }
     e.upper = phiUpper(Phi::Sqrt, std::isnan(best) ? kInf : best);
+    if (e.ball < e.upper) {
+      e.upper = e.ball;
+      e.split_theta = e.ball_split;
+    }
     // a point of S in V (the centre, or the centre pulled onto the sphere if that stays in S):
     // its value at theta_c, for the search's stopping test and as witness candidate
     Eigen::VectorXd pt = sc;
@@ -1681,14 +1813,19 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     }
     heap.push(std::move(e));
   };
-  for (int bv = 0; bv < static_cast<int>(X.size()); ++bv)
+  for (int bv = 0; bv < static_cast<int>(X.size()); ++bv) {
+    int ball_split = -1;
+    const double ball = ballBound(X[bv], bodyPi[bv], ball_split);
     for (unsigned fv = 0; fv < (1u << fricV.size()); ++fv) {
       Sub e;
       e.S = S0;
       e.bv = bv;
       e.fv = fv;
+      e.ball = ball;
+      e.ball_split = ball_split;
       add(std::move(e));
     }
+  }
   for (int count = 0; count < 2048; count += 2) {
     const Sub& top = heap.top();
     if (!(top.upper > enough)) break;                    // the box is settled
