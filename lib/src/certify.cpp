@@ -1522,6 +1522,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     unsigned fv = 0;
     double upper = kInf, smear_theta = 0.0, smear_speed = 0.0, point = -kInf;
     double ball = kInf;  // ballBound of its body vertex: holds for every sub-box
+    double own = kInf;   // the sub-box's own bound (upper is the smaller of it and ball)
     int split_speed = -1, split_theta = -1, ball_split = -1;
     Eigen::VectorXd sp;  // the point evaluated (in V and in S), or empty
     bool operator<(const Sub& o) const { return upper < o.upper; }
@@ -1714,6 +1715,12 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       return kInf;
     }
   };
+  auto applyBall = [](Sub& e) {
+    if (e.ball < e.upper) {
+      e.upper = e.ball;
+      e.split_theta = e.ball_split;
+    }
+  };
   auto evalSub = [&](Sub& e) {
     const DcExpansion& E = X[e.bv];
     const VecX<Interval> pif = piOf(e.bv, e.fv);
@@ -1772,11 +1779,8 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         e.split_theta = sb.sp_theta;
       }
     }
-    e.upper = phiUpper(Phi::Sqrt, std::isnan(best) ? kInf : best);
-    if (e.ball < e.upper) {
-      e.upper = e.ball;
-      e.split_theta = e.ball_split;
-    }
+    e.upper = e.own = phiUpper(Phi::Sqrt, std::isnan(best) ? kInf : best);
+    applyBall(e);
     // a point of S in V (the centre, or the centre pulled onto the sphere if that stays in S):
     // its value at theta_c, for the search's stopping test and as witness candidate
     Eigen::VectorXd pt = sc;
@@ -1804,8 +1808,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   double lower = -kInf;
   const Sub* best_sub = nullptr;
   Sub best_point;
-  auto add = [&](Sub&& e) {
-    evalSub(e);
+  auto keep = [&](Sub&& e) {  // an evaluated sub-box: its point as witness candidate, then the heap
     if (e.sp.size() && e.point > lower) {
       lower = e.point;
       best_point = e;
@@ -1813,24 +1816,43 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     }
     heap.push(std::move(e));
   };
+  auto add = [&](Sub&& e) {
+    evalSub(e);
+    keep(std::move(e));
+  };
+  // the whole ball, once per vertex of the friction coefficients; the ball bound only where
+  // one of them is not settled by its own bound (it costs about as much as they do on elbow3)
   for (int bv = 0; bv < static_cast<int>(X.size()); ++bv) {
-    int ball_split = -1;
-    const double ball = ballBound(X[bv], bodyPi[bv], ball_split);
+    std::vector<Sub> roots;
+    bool settled = true;
     for (unsigned fv = 0; fv < (1u << fricV.size()); ++fv) {
       Sub e;
       e.S = S0;
       e.bv = bv;
       e.fv = fv;
-      e.ball = ball;
-      e.ball_split = ball_split;
-      add(std::move(e));
+      evalSub(e);
+      settled = settled && !(e.upper > enough);
+      roots.push_back(std::move(e));
     }
+    if (!settled) {
+      int ball_split = -1;
+      const double ball = ballBound(X[bv], bodyPi[bv], ball_split);
+      for (Sub& e : roots) {
+        e.ball = ball;
+        e.ball_split = ball_split;
+        applyBall(e);
+      }
+    }
+    for (Sub& e : roots) keep(std::move(e));
   }
   for (int count = 0; count < 2048; count += 2) {
     const Sub& top = heap.top();
     if (!(top.upper > enough)) break;                    // the box is settled
     if (std::isfinite(top.upper) && top.upper - lower <= 1e-9 * top.upper) break;  // resolved to rounding
     if (top.smear_theta >= top.smear_speed) break;       // theta must be split
+    // the ball bound decides, and halving speeds (which removes about their smear from the
+    // sub-boxes' own bounds, in ||v||^2) would not bring this one below it soon
+    if (top.upper < top.own && square(top.own) - square(top.upper) > top.smear_speed) break;
     const int d = top.split_speed;
     if (d < 0) break;
     const double mid = top.S(d).mid();
