@@ -594,9 +594,11 @@ static double dcWideBoxesHold(const char* path, double h, int count, unsigned se
 }
 
 // The speeds that maximise alpha_dC's norm at z (theta and pi fixed) on the speed sphere: projected
-// gradient ascent (central differences, backtracking) from random directions. A lower bound of
-// the maximum over the ball, close to it, where random directions fall short in 6 dimensions.
-static double dcSpeedAscent(const BoundsProblem& bp, const VariableLayout& L, Eigen::VectorXd z, std::mt19937& rng) {
+// gradient ascent (central differences, backtracking) from random directions, with joint
+// at_rest's speed held at 0 if given. A lower bound of the maximum over the ball, close to it,
+// where random directions fall short in 6 dimensions.
+static double dcSpeedAscent(const BoundsProblem& bp, const VariableLayout& L, Eigen::VectorXd z, std::mt19937& rng,
+                            int at_rest = -1) {
   const QuantityKind k = QuantityKind::AlphaDC;
   const double R = bp.workspace->maxJointSpeed() * (1.0 - 1e-12);
   std::normal_distribution<double> g01(0.0, 1.0);
@@ -607,12 +609,13 @@ static double dcSpeedAscent(const BoundsProblem& bp, const VariableLayout& L, Ei
   double best = 0.0;
   for (int start = 0; start < 6; ++start) {
     Eigen::VectorXd u(L.nv);
-    for (int i = 0; i < L.nv; ++i) u(i) = g01(rng);
+    for (int i = 0; i < L.nv; ++i) u(i) = i == at_rest ? 0.0 : g01(rng);
     u.normalize();
     double f = at(u), step = 0.5;
     for (int it = 0; it < 60 && step > 1e-9; ++it) {
-      Eigen::VectorXd g(L.nv);
+      Eigen::VectorXd g = Eigen::VectorXd::Zero(L.nv);
       for (int i = 0; i < L.nv; ++i) {
+        if (i == at_rest) continue;  // that joint's speed stays 0
         Eigen::VectorXd a = u, b = u;
         a(i) += 1e-6;
         b(i) -= 1e-6;
@@ -666,6 +669,54 @@ static void dcNarrowBoxesHold(const char* path, double h, int count, unsigned se
 TEST_CASE("alpha_dC's bound over the speed ball holds on narrow boxes at the maximising speeds", "[bounds][soundness]") {
   dcNarrowBoxesHold("data/problems/puma560.yaml", 0.002, 10, 51);
   dcNarrowBoxesHold("data/problems/elbow3.yaml", 0.002, 10, 53);
+}
+
+TEST_CASE("alpha_dC's bound over the speed ball holds at rest on a friction joint whose speeds start at 0", "[bounds][soundness]") {
+  // A box whose elbow speeds are [0, R] has the Coulomb branches +1 and 0 (at rest) only. The
+  // ball bound may drop sign 0 only where -1 is taken too (v at rest is the midpoint of the two
+  // branches): here it must keep it. elbow3 with slow speeds and a large Coulomb coefficient,
+  // so that the speeds' terms do not hide the difference: with gravity's elbow torque g_e > 0,
+  // the branch +1 alone gives |g_e - c| < |g_e|. Checked at the centres of narrow boxes, the
+  // parameter box's vertices and the speeds that maximise the norm with the elbow at rest
+  // (dcSpeedAscent).
+  const Setup s(writeProblem("cstab-test-elbow3-coulomb.yaml", "elbow3.urdf",
+                             "base: base_link, tip: tool, task_space: [x, y, z]}\n"
+                             "workspace: {polygon: [[0.30, -0.15], [0.50, -0.15], [0.50, 0.15], [0.30, 0.15]], "
+                             "height: [0.10, 0.30], max_joint_speed: 0.05}\n"
+                             "uncertainty: {payload: {link: tool, mass: [0.0, 0.5], com: [0, 0, 0]}, "
+                             "friction: {elbow: {viscous: [0.0, 0.2], coulomb: [0.9, 1.0]}}}\n"));
+  const QuantityKind k = QuantityKind::AlphaDC;
+  const VariableLayout L = layoutOf(s.bp, k);
+  const VecX<Interval> D = domainBox(s.bp, k);
+  const double R = s.bp.workspace->maxJointSpeed();
+  const std::vector<int> fj = s.u.frictionJoints();
+  REQUIRE(fj.size() == 1);
+  const int j = fj[0];
+  std::mt19937 rng(57);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> g01(0.0, 1.0);
+  long checked = 0;
+  for (const Eigen::VectorXd& q : sampleW(s.w, 8, 57)) {
+    for (double side : {1.0, -1.0}) {
+      VecX<Interval> b = D;
+      for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - 0.002), std::min(D(i).hi(), q(i) + 0.002));
+      b(L.n + j) = side > 0.0 ? Interval(0.0, R) : Interval(-R, 0.0);
+      const double up = upperOverBox(s.bp, k, b);
+      for (unsigned mask = 0; mask < (1u << L.np); ++mask) {  // the parameter box's vertices
+        Eigen::VectorXd z(L.size());
+        z.head(L.n) = q;
+        z.segment(L.n, L.nv).setZero();
+        for (int i = 0; i < L.np; ++i) z(L.n + L.nv + i) = (mask >> i) & 1u ? D(L.n + L.nv + i).hi() : D(L.n + L.nv + i).lo();
+        if (!inDomain(s.bp, k, z)) continue;
+        ++checked;
+        const double v = dcSpeedAscent(s.bp, L, z, rng, j);
+        INFO("theta " << q.transpose() << ", elbow speeds on the " << (side > 0.0 ? "positive" : "negative")
+                      << " side: upper " << up << ", ascent at rest " << v);
+        CHECK(v <= up);
+      }
+    }
+  }
+  CHECK(checked > 100);
 }
 
 TEST_CASE("alpha_dC's bound over the speed ball holds on wide boxes and stays near the sampled maximum", "[bounds][soundness]") {

@@ -1616,8 +1616,9 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   // + ||L theta_dot + Q[theta_dot, theta_dot]||^2  <= (R max |viscous| + R^2 sqrt(sum_j ||Q_j||^2))^2
   // with a and Q_j enclosed over the box, the friction parameters over their ranges, lambda_max
   // by the smaller of Weyl's bound and the mean-value form's (lambdaMaxSecondOrder) and ||Q_j||
-  // by Weyl's. Only the branches sign = +-1 are taken: each bounds its smooth function over the
-  // whole ball, and at rest (sign 0) v is their midpoint, so its norm is at most the larger.
+  // by Weyl's. Where a joint's speeds take both signs only its branches sign = +-1 are taken:
+  // each bounds its smooth function over the whole ball, and at rest (sign 0) v is their
+  // midpoint, so its norm is at most the larger. Elsewhere the box's own branches are taken.
   // Why: the sub-boxes' bounds take the speeds as a box, whose corners lie at sqrt(n) R, and
   // their quadratic part over the box costs up to n times its part over the ball; on wide boxes
   // of theta, where no speed is split, that swamped the bound (PUMA: the speeds change alpha_dC
@@ -1660,9 +1661,9 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       for (int s = 0; s < ns; ++s) offs[n + s] = ct.T(th[s]);
       double worst = -kInf;
       for (const Eigen::VectorXd& sigma : coulombBranches(p, S0)) {
-        bool rest = false;
-        for (int j : p.uncertainty->frictionJoints()) rest = rest || (sigma(j) == 0.0 && !isZero(S0(j)));
-        if (rest) continue;  // bounded by the branches +-1
+        bool rest = false;  // sign 0 on a joint whose speeds take both signs: bounded by its branches +-1
+        for (int j : p.uncertainty->frictionJoints()) rest = rest || (sigma(j) == 0.0 && S0(j).lo() < 0.0 && S0(j).hi() > 0.0);
+        if (rest) continue;
         const VecX<Interval> cs = p.uncertainty->frictionTorque<Interval>(pif, VecX<Interval>::Constant(n, Interval(0.0)), &sigma);
         VecX<IDual> ad(n);
         VecX<Interval> ac(n);
@@ -1710,7 +1711,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
           }
         }
       }
-      return phiUpper(Phi::Sqrt, worst);
+      return worst > -kInf ? phiUpper(Phi::Sqrt, worst) : kInf;  // no branch taken: no bound
     } catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound
       return kInf;
     }
