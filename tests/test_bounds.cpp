@@ -549,8 +549,8 @@ TEST_CASE("alpha_dC's enclosures hold around its worst case", "[bounds][soundnes
 // ballBound) takes the quadratic part of C-bar - C over the ball, where the sub-boxes' bounds
 // took it over the ball's bounding box. Every bound must hold points of the box in W x V x Pi
 // (half of them on the speed sphere, most parameters at a vertex); on the PUMA the geometric
-// mean of upper / sampled maximum is also bounded (TIGHT below), and the bound without the ball
-// part fails that.
+// mean of upper / sampled maximum is also bounded (the test below), and the bound without the
+// ball part fails that.
 static double dcWideBoxesHold(const char* path, double h, int count, unsigned seed, long* checked) {
   const Setup s(path);
   const QuantityKind k = QuantityKind::AlphaDC;
@@ -693,8 +693,6 @@ TEST_CASE("alpha_dC's bound over the speed ball holds at rest on a friction join
   REQUIRE(fj.size() == 1);
   const int j = fj[0];
   std::mt19937 rng(57);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  std::normal_distribution<double> g01(0.0, 1.0);
   long checked = 0;
   for (const Eigen::VectorXd& q : sampleW(s.w, 8, 57)) {
     for (double side : {1.0, -1.0}) {

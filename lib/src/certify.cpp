@@ -1215,8 +1215,11 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
 // sign(theta_dot_j) is +1, -1 or, at rest, any value of [-1, 1]. The quantity is a norm of a
 // function affine in that value, so its supremum over [-1, 1] is at -1 or +1; the branches of
 // a box are the signs its theta_dot_j can take (0 included, the value the point evaluation uses
-// at rest), and on each the function is smooth: the second-order form applies.
-std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<Interval>& qd) {
+// at rest), and on each the function is smooth: the second-order form applies. With
+// `omit_rest`, a joint whose speeds take both signs gets only the branches +1 and -1, for
+// callers that bound each branch's smooth function over all of qd: at rest the function is
+// their midpoint, so its norm is at most the larger of theirs.
+std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<Interval>& qd, bool omit_rest = false) {
   std::vector<Eigen::VectorXd> out;
   if (qd.size() == 0 || !p.uncertain()) return out;
   out.push_back(Eigen::VectorXd::Zero(qd.size()));
@@ -1225,7 +1228,7 @@ std::vector<Eigen::VectorXd> coulombBranches(const BoundsProblem& p, const VecX<
     std::vector<double> signs;
     if (v.hi() > 0.0) signs.push_back(1.0);
     if (v.lo() < 0.0) signs.push_back(-1.0);
-    if (v.contains(0.0)) signs.push_back(0.0);
+    if (v.contains(0.0) && !(omit_rest && v.lo() < 0.0 && v.hi() > 0.0)) signs.push_back(0.0);
     std::vector<Eigen::VectorXd> next;
     for (const Eigen::VectorXd& b : out)
       for (double sg : signs) {
@@ -1616,9 +1619,8 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   // + ||L theta_dot + Q[theta_dot, theta_dot]||^2  <= (R max |viscous| + R^2 sqrt(sum_j ||Q_j||^2))^2
   // with a and Q_j enclosed over the box, the friction parameters over their ranges, lambda_max
   // by the smaller of Weyl's bound and the mean-value form's (lambdaMaxSecondOrder) and ||Q_j||
-  // by Weyl's. Where a joint's speeds take both signs only its branches sign = +-1 are taken:
-  // each bounds its smooth function over the whole ball, and at rest (sign 0) v is their
-  // midpoint, so its norm is at most the larger. Elsewhere the box's own branches are taken.
+  // by Weyl's. The Coulomb branches are coulombBranches' with omit_rest: each bounds its smooth
+  // function over the whole ball.
   // Why: the sub-boxes' bounds take the speeds as a box, whose corners lie at sqrt(n) R, and
   // their quadratic part over the box costs up to n times its part over the ball; on wide boxes
   // of theta, where no speed is split, that swamped the bound (PUMA: the speeds change alpha_dC
@@ -1646,6 +1648,11 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       for (int s = 0; s < ns; ++s) dQ[s] = symmetricOf([&](int k, int j) { return E.dc[k][s](j); });
       VecX<Interval> T(ns);
       for (int s = 0; s < ns; ++s) T(s) = ct.T(th[s]);
+      std::vector<double> dqF(ns, 0.0);  // sum_j ||dQ_j/dz_s||_F^2, for the split choice below
+      for (int s = 0; s < ns; ++s)
+        for (int j = 0; j < n; ++j)
+          for (int a = 0; a < n; ++a)
+            for (int b = 0; b < n; ++b) dqF[s] += square(dQ[s][j](a, b).mag());
       Interval qn2(0.0);
       for (int j = 0; j < n; ++j) {
         const EigenvalueBounds eb = symmetricEigenvalueBounds(Q[j]);
@@ -1660,10 +1667,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       std::vector<Interval> offs(cnt, Interval(0.0));
       for (int s = 0; s < ns; ++s) offs[n + s] = ct.T(th[s]);
       double worst = -kInf;
-      for (const Eigen::VectorXd& sigma : coulombBranches(p, S0)) {
-        bool rest = false;  // sign 0 on a joint whose speeds take both signs: bounded by its branches +-1
-        for (int j : p.uncertainty->frictionJoints()) rest = rest || (sigma(j) == 0.0 && S0(j).lo() < 0.0 && S0(j).hi() > 0.0);
-        if (rest) continue;
+      for (const Eigen::VectorXd& sigma : coulombBranches(p, S0, true)) {
         const VecX<Interval> cs = p.uncertainty->frictionTorque<Interval>(pif, VecX<Interval>::Constant(n, Interval(0.0)), &sigma);
         VecX<IDual> ad(n);
         VecX<Interval> ac(n);
@@ -1699,14 +1703,10 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
           split = -1;
           for (int s = 0; s < ns; ++s) {
             if (isZero(T(s))) continue;
-            double dp = 0.0, dq = 0.0;
+            double dp = 0.0;
             for (int a = 0; a < n; ++a)
-              for (int b = 0; b < n; ++b) {
-                dp += square(dP[s](a, b).mag());
-                for (int j = 0; j < n; ++j) dq += square(dQ[s][j](a, b).mag());
-              }
-            const double sm = (A.sm.empty() ? 0.0 : A.sm[n + s]) +
-                              T(s).mag() * (R2.hi() * std::sqrt(dp) + 2.0 * R2.hi() * R2.hi() * std::sqrt(qn2.hi() * dq));
+              for (int b = 0; b < n; ++b) dp += square(dP[s](a, b).mag());
+            const double sm = A.sm[n + s] + T(s).mag() * (R2.hi() * std::sqrt(dp) + 2.0 * R2.hi() * R2.hi() * std::sqrt(qn2.hi() * dqF[s]));
             if (sm > top) top = sm, split = th[s];
           }
         }
