@@ -1035,6 +1035,19 @@ TEST_CASE("alpha_M2 of the 6-joint arm: the relative (congruence) bound proves l
   CHECK(2 * finite >= 24);
 }
 
+TEST_CASE("alpha_M2 of the 6-joint arm: the scaled deflation is second order on 0.2 rad boxes and holds",
+          "[bounds][soundness]") {
+  // lambdaMinRelativeSecondOrder: X M X^T scaled so that the smallest direction keeps a gap to
+  // the others, then deflated. The relative bound alone is first order (its excess is the
+  // relative variation of every direction, tens of per cent on such boxes) and the unscaled
+  // deflation fails where the shoulder's variation swamps the gap lambda_2 - lambda_1.
+  double worst = 0.0;
+  const int finite = boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM2, 0.1, 16, 47, 53, 300, 0.0, 0.0, &worst);
+  INFO(finite << " of 16 boxes finite; largest upper / sampled max " << worst);
+  CHECK(finite == 16);
+  CHECK(worst <= 1.01);
+}
+
 TEST_CASE("alpha_M1 of the 6-joint arm: the centred solve holds and stays near the sampled maximum", "[bounds][soundness]") {
   // X(z) = X(c) + M_pi(z)^-1 K(z) with K = O(width) (m1Centred): the interval solve over the box
   // multiplies only K, so its overestimation is second order in the width. On these 0.025 rad

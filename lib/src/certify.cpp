@@ -840,6 +840,41 @@ double lambdaMinRelative(const IMatrix& Mc, const IMatrix& Mbox, const std::vect
   return (Interval(lA) / Interval(c.lXX)).lo();
 }
 
+// The same lower bound, to second order in the width: with Mc = V diag(lambda) V^T (floating
+// point, ascending) take X = diag(s) V^T, s_1^2 = 1 / lambda_1 and s_i^2 = rho / lambda_i (i >= 2),
+// rho = lambda_2 / lambda_1, so that s_i <= s_1 and A = X M X^T is near diag(1, rho, ..., rho) at
+// the centre: each direction is scaled to its own size, as in lambdaMinRelative, but the smallest
+// keeps a gap rho - 1 to the others. Then lambda_min(A) >= -lambdaMaxSecondOrder(-A) (the
+// deflation: the eigenvector's turning costs e^2 / gap, not e), and lambda_min(M) >= lambda_min(A)
+// / lambda_max(X^T X) by Ostrowski's theorem as above. Where the centre's two smallest
+// eigenvalues are close (rho < 2) the gap is too small to gain: -inf, as where no positive
+// bound is formed.
+double lambdaMinRelativeSecondOrder(const IMatrix& Mc, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
+  const Eigen::Index n = Mc.rows();
+  Eigen::MatrixXd Mm = midpoints(Mc);
+  Mm = 0.5 * (Mm + Mm.transpose());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Mm);
+  if (es.info() != Eigen::Success) return -kInf;
+  const Eigen::VectorXd& lam = es.eigenvalues();
+  if (!(lam(0) > 0.0) || !(lam(1) >= 2.0 * lam(0))) return -kInf;
+  const double rho = lam(1) / lam(0);
+  Eigen::VectorXd s(n);
+  s(0) = 1.0 / std::sqrt(lam(0));
+  for (Eigen::Index i = 1; i < n; ++i) s(i) = std::min(s(0), std::sqrt(rho / lam(i)));
+  const Eigen::MatrixXd Xd = s.asDiagonal() * es.eigenvectors().transpose();
+  if (!Xd.allFinite()) return -kInf;
+  const IMatrix X = toInterval(Xd), Xt = toInterval(Eigen::MatrixXd(Xd.transpose()));
+  const double lXX = symmetricEigenvalueBounds(mul(Xt, X)).max_upper;
+  if (!(lXX > 0.0) || !std::isfinite(lXX)) return -kInf;
+  const IMatrix negAc = -mul(mul(X, Mc), Xt);
+  std::vector<IMatrix> negDA(D.size());
+  for (size_t i = 0; i < D.size(); ++i)
+    if (!isZero(T(i))) negDA[i] = -mul(mul(X, D[i]), Xt);  // others are never read
+  const double lA = -lambdaMaxSecondOrder(negAc, negDA, T);  // proves X non-singular when > 0
+  if (!(lA > 0.0)) return -kInf;
+  return (Interval(lA) / Interval(lXX)).lo();
+}
+
 Eigen::VectorXd centre(const VecX<Interval>& b) {
   Eigen::VectorXd c(b.size());
   for (int i = 0; i < b.size(); ++i) c(i) = b(i).mid();
@@ -2114,6 +2149,12 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           try {  // no bound from it (an eigensolver that gives up) leaves the deflation its turn
             lam = tighter(lam, -lambdaMinRelative(IMatrix(-Gc), IMatrix(-Gbox), DM, ct.T));
           } catch (const std::domain_error&) {
+          }
+          if (!(phiUpper(phiOf(k), lam) <= enough)) {
+            try {
+              lam = tighter(lam, -lambdaMinRelativeSecondOrder(IMatrix(-Gc), DM, ct.T));
+            } catch (const std::domain_error&) {
+            }
           }
         }
         if (!(phiUpper(phiOf(k), lam) <= enough)) lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
