@@ -2143,6 +2143,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       if (!(phiUpper(phiOf(k), lam) <= enough)) {  // else the first-order bound settles the box
         const Centred ct = centredOffsets(box);
         const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C);
+        bool unscaled = true;  // the deflation of G itself, last
         if (k == QuantityKind::AlphaM2 && n > 1) {  // G = -M_pi: first the relative bound, for wide boxes
           std::vector<IMatrix> DM(D.size());
           for (size_t i = 0; i < D.size(); ++i) DM[i] = -D[i];
@@ -2152,12 +2153,16 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           }
           if (!(phiUpper(phiOf(k), lam) <= enough)) {
             try {
-              lam = tighter(lam, -lambdaMinRelativeSecondOrder(IMatrix(-Gc), DM, ct.T));
+              const double scaled = -lambdaMinRelativeSecondOrder(IMatrix(-Gc), DM, ct.T);
+              lam = tighter(lam, scaled);
+              // where it forms a bound, the unscaled deflation below settled no box it left on the
+              // PUMA (the same 80 873 boxes to 1e-3) and cost 12-17 % of the run: skipped
+              unscaled = !std::isfinite(scaled);
             } catch (const std::domain_error&) {
             }
           }
         }
-        if (!(phiUpper(phiOf(k), lam) <= enough)) lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
+        if (unscaled && !(phiUpper(phiOf(k), lam) <= enough)) lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
       }
     }
   } catch (const std::domain_error&) {
