@@ -2156,7 +2156,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
               const double scaled = -lambdaMinRelativeSecondOrder(IMatrix(-Gc), DM, ct.T);
               lam = tighter(lam, scaled);
               // where it forms a bound, the unscaled deflation below settled no box it left on the
-              // PUMA (the same 80 873 boxes to 1e-3) and cost 12-17 % of the run: skipped
+              // PUMA (the same 80 873 boxes to 1e-3) and only cost time: skipped
               unscaled = !std::isfinite(scaled);
             } catch (const std::domain_error&) {
             }
