@@ -702,6 +702,12 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
   throw std::logic_error("gMatrix: unknown quantity");
 }
 
+// The symmetrised midpoint of an interval matrix: the floating-point matrix the eigensolvers see.
+Eigen::MatrixXd symmetricMidpoint(const IMatrix& M) {
+  const Eigen::MatrixXd Mm = midpoints(M);
+  return 0.5 * (Mm + Mm.transpose());
+}
+
 // lambda_max of every symmetric matrix G = Gc + sum_i D_i t_i with t in T (second order; see
 // the header). Gc, D_i are interval matrices; returns +inf if no bound can be formed.
 //
@@ -722,9 +728,7 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
       if (!isZero(T(i))) g += D[i](0, 0) * T(i);
     return g.hi();
   }
-  Eigen::MatrixXd A = midpoints(Gc);
-  A = 0.5 * (A + A.transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(symmetricMidpoint(Gc));
   if (es.info() != Eigen::Success) return kInf;
   Eigen::VectorXd v = es.eigenvectors().col(n - 1);
   v /= v.norm();
@@ -800,18 +804,19 @@ struct Congruence {
   IMatrix X, Xt;
   double lXX;
 };
-bool congruenceOf(const IMatrix& M, Congruence& c) {
-  const Eigen::Index n = M.rows();
-  Eigen::MatrixXd Mm = midpoints(M);
-  Mm = 0.5 * (Mm + Mm.transpose());
-  const Eigen::LLT<Eigen::MatrixXd> llt(Mm);
-  if (llt.info() != Eigen::Success) return false;
-  const Eigen::MatrixXd X = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
+// Any finite point X as a Congruence (false where no finite positive bound on ||X||^2 forms).
+bool congruenceFrom(const Eigen::MatrixXd& X, Congruence& c) {
   if (!X.allFinite()) return false;
   c.X = toInterval(X);
   c.Xt = toInterval(Eigen::MatrixXd(X.transpose()));
   c.lXX = symmetricEigenvalueBounds(mul(c.Xt, c.X)).max_upper;
   return c.lXX > 0.0 && std::isfinite(c.lXX);
+}
+bool congruenceOf(const IMatrix& M, Congruence& c) {
+  const Eigen::Index n = M.rows();
+  const Eigen::LLT<Eigen::MatrixXd> llt(symmetricMidpoint(M));
+  if (llt.info() != Eigen::Success) return false;
+  return congruenceFrom(llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n)), c);
 }
 
 // A lower bound on lambda_min of every symmetric M over a box, M in Mbox and in Mc + sum_i D_i t_i
@@ -851,9 +856,7 @@ double lambdaMinRelative(const IMatrix& Mc, const IMatrix& Mbox, const std::vect
 // bound is formed.
 double lambdaMinRelativeSecondOrder(const IMatrix& Mc, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
   const Eigen::Index n = Mc.rows();
-  Eigen::MatrixXd Mm = midpoints(Mc);
-  Mm = 0.5 * (Mm + Mm.transpose());
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Mm);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(symmetricMidpoint(Mc));
   if (es.info() != Eigen::Success) return -kInf;
   const Eigen::VectorXd& lam = es.eigenvalues();
   if (!(lam(0) > 0.0) || !(lam(1) >= 2.0 * lam(0))) return -kInf;
@@ -861,18 +864,15 @@ double lambdaMinRelativeSecondOrder(const IMatrix& Mc, const std::vector<IMatrix
   Eigen::VectorXd s(n);
   s(0) = 1.0 / std::sqrt(lam(0));
   for (Eigen::Index i = 1; i < n; ++i) s(i) = std::min(s(0), std::sqrt(rho / lam(i)));
-  const Eigen::MatrixXd Xd = s.asDiagonal() * es.eigenvectors().transpose();
-  if (!Xd.allFinite()) return -kInf;
-  const IMatrix X = toInterval(Xd), Xt = toInterval(Eigen::MatrixXd(Xd.transpose()));
-  const double lXX = symmetricEigenvalueBounds(mul(Xt, X)).max_upper;
-  if (!(lXX > 0.0) || !std::isfinite(lXX)) return -kInf;
-  const IMatrix negAc = -mul(mul(X, Mc), Xt);
+  Congruence c;
+  if (!congruenceFrom(s.asDiagonal() * es.eigenvectors().transpose(), c)) return -kInf;
+  const IMatrix negAc = -mul(mul(c.X, Mc), c.Xt);
   std::vector<IMatrix> negDA(D.size());
   for (size_t i = 0; i < D.size(); ++i)
-    if (!isZero(T(i))) negDA[i] = -mul(mul(X, D[i]), Xt);  // others are never read
+    if (!isZero(T(i))) negDA[i] = -mul(mul(c.X, D[i]), c.Xt);  // others are never read
   const double lA = -lambdaMaxSecondOrder(negAc, negDA, T);  // proves X non-singular when > 0
   if (!(lA > 0.0)) return -kInf;
-  return (Interval(lA) / Interval(lXX)).lo();
+  return (Interval(lA) / Interval(c.lXX)).lo();
 }
 
 Eigen::VectorXd centre(const VecX<Interval>& b) {
@@ -2145,15 +2145,16 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C);
         bool unscaled = true;  // the deflation of G itself, last
         if (k == QuantityKind::AlphaM2 && n > 1) {  // G = -M_pi: first the relative bound, for wide boxes
+          const IMatrix Mc = -Gc;
           std::vector<IMatrix> DM(D.size());
           for (size_t i = 0; i < D.size(); ++i) DM[i] = -D[i];
           try {  // no bound from it (an eigensolver that gives up) leaves the deflation its turn
-            lam = tighter(lam, -lambdaMinRelative(IMatrix(-Gc), IMatrix(-Gbox), DM, ct.T));
+            lam = tighter(lam, -lambdaMinRelative(Mc, IMatrix(-Gbox), DM, ct.T));
           } catch (const std::domain_error&) {
           }
           if (!(phiUpper(phiOf(k), lam) <= enough)) {
             try {
-              const double scaled = -lambdaMinRelativeSecondOrder(IMatrix(-Gc), DM, ct.T);
+              const double scaled = -lambdaMinRelativeSecondOrder(Mc, DM, ct.T);
               lam = tighter(lam, scaled);
               // where it forms a bound, the unscaled deflation below settled no box it left on the
               // PUMA (the same 80 873 boxes to 1e-3) and only cost time: skipped
