@@ -979,7 +979,7 @@ TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest m
 // factor of the sampled maximum. Returns the number of boxes with a finite bound; `worst` gets
 // the largest upper / sampled maximum.
 static int boxesHold(const char* path, QuantityKind k, double h, int count, unsigned seed_w, unsigned seed, int samples,
-                     double within, double param_h = 0.0, double* worst = nullptr) {
+                     double within, double param_h = 0.0, double* worst = nullptr, int* tried = nullptr) {
   const Setup s(path);
   const VecX<Interval> D = domainBox(s.bp, k);
   const VariableLayout L = layoutOf(s.bp, k);
@@ -988,7 +988,9 @@ static int boxesHold(const char* path, QuantityKind k, double h, int count, unsi
   const int mass = s.u.payloadMass() >= 0 ? L.n + s.u.payloadMass() : -1;  // its index in z, or -1
   int finite = 0;
   if (worst) *worst = 0.0;
-  for (const Eigen::VectorXd& q : sampleW(s.w, count, seed_w)) {
+  const std::vector<Eigen::VectorXd> thetas = sampleW(s.w, count, seed_w);  // up to count (rejection sampling)
+  if (tried) *tried = static_cast<int>(thetas.size());
+  for (const Eigen::VectorXd& q : thetas) {
     VecX<Interval> b = D;
     for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - h), std::min(D(i).hi(), q(i) + h));
     if (param_h > 0.0)
@@ -1059,6 +1061,60 @@ TEST_CASE("alpha_M1 of the 6-joint arm: the centred solve holds and stays near t
   INFO(finite << " of 16 boxes finite; largest upper / sampled max " << worst);
   CHECK(finite == 16);
   CHECK(worst <= 1.19);
+}
+
+TEST_CASE("alpha_M1 with a point-mass payload: Woodbury's form holds over wide payload ranges and stays near",
+          "[bounds][soundness]") {
+  // M_pi = M-bar + m J^T J, so X = -Y P(m) J with the mass only in the 3 x 3 P (payloadWoodbury),
+  // and the mass's range costs one Loewner term (payloadMassTerm). The direct solve with M_pi
+  // over the mass's range had bounds of hundreds of times the value at a single configuration.
+  // Boxes of 0.01 rad in the angles and half of each parameter's range, half the samples at the
+  // heaviest payload: the largest upper / sampled maximum was 13.7 before, 3.14 with it.
+  {  // the form itself, in floating point, against the direct M_pi^-1 (M-bar - M_pi) of quantityAt
+    const Setup s("data/problems/puma560.yaml");
+    const VecX<Interval> D = domainBox(s.bp, QuantityKind::AlphaM1);
+    const int n = s.bp.robot().dof();
+    std::mt19937 rng(73);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    int compared = 0;
+    for (const Eigen::VectorXd& q : sampleW(s.w, 200, 79)) {
+      Eigen::VectorXd z(D.size());
+      z.head(n) = q;
+      for (int i = n; i < D.size(); ++i) z(i) = D(i).lo() + (D(i).hi() - D(i).lo()) * u01(rng);
+      const double direct = quantityAt(s.bp, QuantityKind::AlphaM1, z), woodbury = alphaM1WoodburyAt(s.bp, z);
+      INFO("theta " << q.transpose() << ", pi " << z.tail(D.size() - n).transpose());
+      CHECK(woodbury == Approx(direct).epsilon(1e-8));
+      compared += direct > 1.0;  // and not only where the payload is light
+    }
+    CHECK(compared > 50);
+  }
+  double worst = 0.0;
+  int tried = 0;
+  const int finite =
+      boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.005, 12, 59, 61, 400, 0.0, 0.25, &worst, &tried);
+  INFO(finite << " of " << tried << " boxes finite; largest upper / sampled max " << worst);
+  CHECK(tried >= 10);
+  CHECK(finite == tried);
+  CHECK(worst <= 4.0);
+}
+
+TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wide boxes and stay within 25x",
+          "[bounds][soundness]") {
+  // M_pi = M-bar + B B^T (B = m^1/2 J^T) with M-bar >= 0 gives ||X|| <= (alpha_M2 m ||J||^2)^1/2,
+  // the square root of the ratio bound sigma_max(M-bar - M_pi) alpha_M2 (some 10^4 on such
+  // boxes, where alpha_M2 is 1 / the flange's inertia about its axis), and with the payload on
+  // the flange's axis alpha_M2 gives way to 1 / lambda_min of the Schur complement without
+  // that axis (payloadSchurFactor). 0.2 rad boxes over the whole payload set: the largest upper /
+  // sampled maximum was 2857 with the ratio, 34.9 with the first square-root bound alone, 18.4
+  // with both.
+  double worst = 0.0;
+  int tried = 0;
+  const int finite =
+      boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 0.0, &worst, &tried);
+  INFO(finite << " of " << tried << " boxes finite; largest upper / sampled max " << worst);
+  CHECK(tried >= 10);
+  CHECK(2 * finite >= tried);
+  CHECK(worst <= 25.0);
 }
 
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {

@@ -10,8 +10,10 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include <algorithm>
+#include <type_traits>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -576,6 +578,134 @@ template <class S> std::vector<BodyParams<S>> differenceBodies(const BoundsProbl
   return d;
 }
 
+// Each entry's value of an IDual matrix A(z), z a box's duals (dualsOver), met with its
+// mean-value form A(c) + sum_k dA/dz_k (z_k - c_k), Ac = A at the centre c of z's values (the
+// derivatives enclose those over the box, so this holds by the mean-value theorem). On a wide
+// box a mass matrix's natural enclosure is far wider than that, and a solve with it fails
+// where the mean-value form's succeeds. The derivatives are kept.
+void meetMeanValue(MatX<IDual>& A, const IMatrix& Ac, const VecX<IDual>& z) {
+  std::vector<Interval> T(kMaxDual, Interval(0.0));  // the offset z_k - c_k of the variable in slot k
+  for (Eigen::Index i = 0; i < z.size(); ++i)
+    for (int k = 0; k < z(i).n; ++k)
+      if (z(i).d[k].lo() == 1.0 && z(i).d[k].hi() == 1.0) T[k] = z(i).v - Interval(z(i).v.mid());
+  for (Eigen::Index a = 0; a < A.rows(); ++a)
+    for (Eigen::Index b = 0; b < A.cols(); ++b) {
+      Interval mv = Ac(a, b);
+      for (int k = 0; k < A(a, b).n; ++k)
+        if (!isZero(T[k])) mv += A(a, b).d[k] * T[k];
+      A(a, b).v = meet(A(a, b).v, mv);
+    }
+}
+// The centre of z's values as point intervals
+template <class S> VecX<Interval> valueCentre(const VecX<S>& z) {
+  VecX<Interval> c(z.size());
+  for (Eigen::Index i = 0; i < z.size(); ++i) c(i) = Interval(midOf(z(i)));
+  return c;
+}
+
+// The body that carries the payload and its link's placement there, where a point-mass payload
+// is the only change to the bodies (UncertainModel::onlyPayloadInBodies); body -1 otherwise.
+struct PayloadSite {
+  int body = -1;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+};
+PayloadSite payloadSite(const BoundsProblem& p) {
+  PayloadSite s;
+  if (!p.uncertain() || !p.uncertainty->onlyPayloadInBodies()) return s;
+  const RobotModel& m = p.robot();
+  for (int j = 0; j < m.dof(); ++j)
+    for (const LinkPart& part : m.joints[static_cast<size_t>(j)].parts)
+      if (part.link == p.uncertainty->payloadLink()) {
+        s.body = j;
+        s.R = part.R;
+        s.p = part.p;
+      }
+  return s;
+}
+
+// True when every nominal body of the chain is proved to have a positive semidefinite spatial
+// inertia (mass >= 0 and a positive semidefinite central inertia): then M-bar(theta) =
+// sum_b J_b^T I_b J_b >= 0 at every theta, with no proof per box.
+bool nominalInertiasPsd(const RobotModel& m) {
+  for (const ChainJoint& j : m.joints)
+    for (const LinkPart& part : j.parts) {
+      const Eigen::Matrix3d& I = part.nominal.inertia;
+      if (!(part.nominal.mass >= 0.0) || !(I == I.transpose())) return false;
+      // semidefinite iff every principal minor is >= 0 (a link may have a singular inertia, such
+      // as the PUMA's first, diag(0, 0, 0.35))
+      const Interval a(I(0, 0)), b(I(1, 1)), c(I(2, 2)), d(I(0, 1)), e(I(0, 2)), f(I(1, 2));
+      const Interval det = a * (b * c - f * f) - d * (d * c - f * e) + e * (d * f - b * e);
+      for (const Interval& minor : {a, b, c, a * b - d * d, a * c - e * e, b * c - f * f, det})
+        if (!(minor.lo() >= 0.0)) return false;
+    }
+  return true;
+}
+
+template <class S> MatX<S> matMul(const MatX<S>& A, const MatX<S>& B) {  // left to right, no blocking
+  MatX<S> C(A.rows(), B.cols());
+  for (Eigen::Index i = 0; i < A.rows(); ++i)
+    for (Eigen::Index j = 0; j < B.cols(); ++j) {
+      S v = A(i, 0) * B(0, j);
+      for (Eigen::Index k = 1; k < A.cols(); ++k) v = v + A(i, k) * B(k, j);
+      C(i, j) = v;
+    }
+  return C;
+}
+
+// J (3 x n): the payload point's Jacobian in the frame of the body that carries it
+template <class S>
+MatX<S> payloadJacobian(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<S>>& step, const VecX<S>& pi) {
+  const RobotModel& m = p.robot();
+  const int n = m.dof(), b = site.body, pm = p.uncertainty->payloadMass();
+  std::vector<Vec3<S>> z(static_cast<size_t>(n)), o(static_cast<size_t>(n));
+  axesInFrame(m, step, b, z, o);  // joints i <= b in body b's frame
+  const Vec3<S> c(pi(pm + 1), pi(pm + 2), pi(pm + 3));
+  const Vec3<S> pb = Vec3<S>(detail::cast3<S>(site.p) + detail::mul(detail::cast3<S>(site.R), c));
+  MatX<S> J(3, n);
+  for (int i = 0; i < n; ++i) {
+    Vec3<S> col = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+    if (i <= b)
+      col = m.joints[static_cast<size_t>(i)].kind == JointKind::Revolute ? detail::cross(z[i], Vec3<S>(pb - o[i])) : z[i];
+    for (int r = 0; r < 3; ++r) J(r, i) = col(r);
+  }
+  return J;
+}
+
+// alpha_M1 for a point-mass payload of mass m at c (in its link's frame), the only uncertain body
+// parameters: M_pi = M-bar + m J^T J with J (3 x n) the Jacobian of the payload's point, here in
+// its body's frame (X below does not depend on the frame). With
+//   Y = M-bar^-1 J^T (n x 3),   G = J Y (3 x 3, symmetric),   P(m) = m (I + m G)^-1,
+// M_pi Y P = J^T (I + m G) P = m J^T, so Woodbury's identity gives
+//   X = M_pi^-1 M-bar - I = -M_pi^-1 m J^T J = -Y P J,                                       (8)
+// and det M_pi = det M-bar det(I + m G) (Sylvester): the solves below prove M_pi regular. The
+// mass enters through the 3 x 3 P only, not through an n x n solve with M_pi over the mass's
+// range, whose interval hull (the wrist's entries growing many times over) swamps the solve.
+// dP/dm = (I + m G)^-2 >= 0, so P is Loewner-increasing in m (payloadMassTerm).
+template <class S> struct PayloadWoodbury {
+  MatX<S> J, Y, G;
+};
+template <class S>
+PayloadWoodbury<S> payloadWoodbury(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<S>>& step,
+                                   const VecX<S>& pi, const MatX<S>& Mbar) {
+  PayloadWoodbury<S> w;
+  w.J = payloadJacobian(p, site, step, pi);
+  w.Y = solvePreconditioned<S>(Mbar, MatX<S>(w.J.transpose()));
+  w.G = matMul(w.J, w.Y);
+  for (int a = 0; a < 3; ++a)
+    for (int c2 = a + 1; c2 < 3; ++c2) w.G(c2, a) = w.G(a, c2);  // each encloses the same entry
+  return w;
+}
+template <class S> MatX<S> payloadP(const MatX<S>& G, const S& mass) {  // m (I + m G)^-1
+  MatX<S> A(3, 3), B(3, 3);
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) {
+      A(a, c) = G(a, c) * mass + S(a == c ? 1.0 : 0.0);
+      B(a, c) = a == c ? mass : S(0.0);
+    }
+  return solvePreconditioned<S>(A, B);
+}
+
 // meet (above) for the values and derivatives of two enclosures of one function
 inline IDual meet(const IDual& a, const IDual& b) {
   IDual r(meet(a.v, b.v));
@@ -692,8 +822,44 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
       return as_vector ? v : gram(v);
     }
     case QuantityKind::AlphaM1: {  // X = M_pi^-1 M-bar - I,  (8)
-      // M_pi^-1 M-bar - I = M_pi^-1 (M-bar - M_pi)
       const std::vector<RelFrame<S>> step = jointSteps(m, q, 1);
+      if constexpr (std::is_same_v<S, Interval> || std::is_same_v<S, IDual>) {
+        // enclosures only: floating point (the witnesses, the soundness tests' samples) keeps the
+        // direct form below, an independent computation of the same X
+        const PayloadSite site = payloadSite(p);
+        if (site.body >= 0) {
+          const VecX<S> pi = z.tail(L.np);
+          MatX<S> Mbar = massMatrixLocal(m, step, nominalBodies<S>(m)), Mpi = massMatrixLocal(m, step, actualBodies());
+          if constexpr (std::is_same_v<S, IDual>) {  // both solves below with the mean-value enclosures
+            const VecX<Interval> zc = valueCentre(z);
+            VecX<Interval> qc = zc.head(L.n);
+            zeroInvariantAngles(L, qc);
+            const std::vector<RelFrame<Interval>> step_c = jointSteps(m, qc, 1);
+            meetMeanValue(Mbar, massMatrixLocal(m, step_c, nominalBodies<Interval>(m)), z);
+            meetMeanValue(Mpi, massMatrixLocal(m, step_c, p.uncertainty->bodies<Interval>(m, VecX<Interval>(zc.tail(L.np)))), z);
+          }
+          MatX<S> Gw;  // X = -Y P J, where M-bar and I + m G are proved regular
+          try {
+            const PayloadWoodbury<S> w = payloadWoodbury<S>(p, site, step, pi, Mbar);
+            Gw = gram(matMul(matMul(w.Y, payloadP<S>(w.G, pi(p.uncertainty->payloadMass()))), w.J));
+          } catch (const std::domain_error&) {
+          }
+          // and the direct form below: each encloses the same X^T X (this one throws where M_pi is
+          // not proved regular either)
+          MatX<S> Gd;
+          try {
+            Gd = gram(solvePreconditioned<S>(Mpi, massMatrixLocal(m, step, differenceBodies<S>(p, pi))));
+          } catch (const std::domain_error&) {
+            if (Gw.size() == 0) throw;
+            return Gw;
+          }
+          if (Gw.size() == 0) return Gd;
+          for (Eigen::Index a = 0; a < Gw.rows(); ++a)
+            for (Eigen::Index b = 0; b < Gw.cols(); ++b) Gw(a, b) = meet(Gw(a, b), Gd(a, b));
+          return Gw;
+        }
+      }
+      // M_pi^-1 M-bar - I = M_pi^-1 (M-bar - M_pi)
       return gram(solvePreconditioned<S>(massMatrixLocal(m, step, actualBodies()),
                                          massMatrixLocal(m, step, differenceBodies<S>(p, VecX<S>(z.tail(L.np))))));
     }
@@ -1156,6 +1322,20 @@ double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd&
   return quantityAt(p, k, layoutOf(p, k), z);
 }
 
+double alphaM1WoodburyAt(const BoundsProblem& p, const Eigen::VectorXd& z) {
+  const PayloadSite site = payloadSite(p);
+  if (site.body < 0) return std::numeric_limits<double>::quiet_NaN();
+  const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
+  const RobotModel& m = p.robot();
+  Eigen::VectorXd q = z.head(L.n);
+  zeroInvariantAngles(L, q);
+  const std::vector<RelFrame<double>> step = jointSteps(m, q, 1);
+  const Eigen::VectorXd pi = z.tail(L.np);
+  const PayloadWoodbury<double> w = payloadWoodbury<double>(p, site, step, pi, massMatrixLocal(m, step, nominalBodies<double>(m)));
+  const Eigen::MatrixXd X = w.Y * payloadP<double>(w.G, pi(p.uncertainty->payloadMass())) * w.J;
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues()(0);
+}
+
 bool gMatrixAndDerivatives(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z, Eigen::MatrixXd& G,
                            std::vector<Eigen::MatrixXd>& dG) {
   return gMatrixAndDerivatives(p, k, layoutOf(p, k), z, G, dG);
@@ -1244,7 +1424,7 @@ Eigen::VectorXd vertexOf(Eigen::VectorXd z, const VecX<Interval>& b, const std::
 }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                 bool second_order, int* split_dim, double enough = -kInf);
+                 bool second_order, int* split_dim, double enough = -kInf, bool woodbury_mass = true);
 
 // The branches of the Coulomb law over the box, one sign vector each (alpha_dC with friction):
 // sign(theta_dot_j) is +1, -1 or, at rest, any value of [-1, 1]. The quantity is a norm of a
@@ -2101,9 +2281,214 @@ double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const Vari
   return std::min(first.hi(), g.hi());
 }
 
+// alpha_M1 with a point-mass payload (payloadWoodbury) over a box whose mass spans [m0, m1]:
+// X(m) = -Y P(m) J and, P being Loewner-increasing in m, P(m) = P(m1) - Delta with
+// 0 <= Delta <= D = P(m1) - P(m0) for every theta and c of the box. So
+//   ||X(m)|| <= ||X(m1)|| + ||Y Delta^1/2|| ||Delta^1/2 J||
+//            <= ||X(m1)|| + sqrt(lambda_max(Y D Y^T) lambda_max(J^T D J)),
+// or, without the Cauchy-Schwarz step (tighter by 2-4x on the PUMA's wide boxes),
+//   X(m) - X(m1) = (m1 - m) Y (I + m G)^-1 (I + m1 G)^-1 J,   ||.|| <= (m1 - m0) sup ||...||,
+// and this returns the smaller second term's supremum over the box: the rest of the box is
+// enclosed at m = m1 alone. It needs I + m G regular for every m in [m0, m1] (for the
+// monotonicity): G >= 0, i.e. M-bar positive definite over the box, which the solve (M-bar
+// regular over the box) and M-bar positive definite at the centre prove (its eigenvalues are
+// continuous and never 0). M-bar over the box is its mean-value enclosure met with the natural
+// one (meetMeanValue). +inf where that is not proved; `smear_dim` gets the variable that smears
+// M-bar most against its diagonal.
+double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const PayloadSite& site, const VecX<Interval>& box,
+                       int* smear_dim) {
+  const RobotModel& m = p.robot();
+  const int im = L.n + L.nv + p.uncertainty->payloadMass();
+  VecX<Interval> q = box.head(L.n);
+  zeroInvariantAngles(L, q);
+  VecX<Interval> qc(L.n);
+  for (int i = 0; i < L.n; ++i) qc(i) = Interval(q(i).mid());
+  try {
+    if (!(symmetricEigenvalueBounds(massMatrixLocal(m, jointSteps(m, qc, 1), nominalBodies<Interval>(m))).min_lower > 0.0))
+      return kInf;
+    IMatrix Mbar;  // over the box: the mean-value enclosure where it is tighter (meetMeanValue)
+    {
+      const DualSlots slots = dualSlots(L, box);
+      if (slots.count <= kMaxDual) {
+        const VecX<IDual> Z = dualsOver(box, slots);
+        VecX<IDual> qd = Z.head(L.n);
+        zeroInvariantAngles(L, qd);
+        MatX<IDual> Md = massMatrixLocal(m, jointSteps(m, qd, 1), nominalBodies<IDual>(m));
+        meetMeanValue(Md, massMatrixLocal(m, jointSteps(m, qc, 1), nominalBodies<Interval>(m)), Z);
+        Mbar = Md.unaryExpr([](const IDual& x) { return x.v; });
+        // the variable that smears M-bar most against its diagonal (where the solve fails, the
+        // side to split; cf. alpha_M2's in upperCore)
+        double smax = -1.0;
+        for (int i = 0; i < L.size() && smear_dim; ++i) {
+          if (slots.slot[i] < 0) continue;
+          double g = 0.0;
+          for (Eigen::Index a = 0; a < Mbar.rows(); ++a)
+            for (Eigen::Index b = 0; b < Mbar.cols(); ++b)
+              g = std::max(g, Md(a, b).deriv(slots.slot[i]).mag() /
+                                  std::sqrt(std::max(Mbar(a, a).mig() * Mbar(b, b).mig(), 1e-300)));
+          if (g * box(i).width() > smax) {
+            smax = g * box(i).width();
+            *smear_dim = i;
+          }
+        }
+      } else {
+        Mbar = massMatrixLocal(m, jointSteps(m, q, 1), nominalBodies<Interval>(m));
+      }
+    }
+    const PayloadWoodbury<Interval> w = payloadWoodbury<Interval>(p, site, jointSteps(m, q, 1), VecX<Interval>(box.tail(L.np)), Mbar);
+    // D = m1 (I + m1 G)^-1 - m0 (I + m0 G)^-1 = (m1 - m0) [(I + m0 G)(I + m1 G)]^-1 (the factors
+    // commute): one solve, without the cancellation of two enclosures that each carry G's width
+    const Interval m0(box(im).lo()), m1(box(im).hi());
+    IMatrix A(3, 3), B = IMatrix::Constant(3, 3, Interval(0.0));
+    const IMatrix G2 = mul(w.G, w.G);
+    for (int a = 0; a < 3; ++a) {
+      for (int c = 0; c < 3; ++c) A(a, c) = (m0 + m1) * w.G(a, c) + m0 * m1 * G2(a, c) + Interval(a == c ? 1.0 : 0.0);
+      B(a, a) = m1 - m0;
+    }
+    const IMatrix D = solvePreconditioned<Interval>(A, B);
+    const IMatrix Jt = w.J.transpose(), Yt = w.Y.transpose();
+    const double a = symmetricEigenvalueBounds(mul(mul(w.Y, D), Yt)).max_upper;
+    const double b = symmetricEigenvalueBounds(mul(mul(Jt, D), w.J)).max_upper;
+    double term = kInf;
+    if (std::isfinite(a) && std::isfinite(b)) term = sqrt_nonneg(Interval(std::max(a, 0.0)) * Interval(std::max(b, 0.0))).hi();
+    // or directly: X(m) - X(m1) = (m1 - m) Y (I + m G)^-1 (I + m1 G)^-1 J, with (I + m G)^-1
+    // enclosed over the mass's range
+    IMatrix Am(3, 3), A1(3, 3), I3 = IMatrix::Constant(3, 3, Interval(0.0));
+    const Interval mr(box(im).lo(), box(im).hi());
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        Am(r, c) = mr * w.G(r, c) + Interval(r == c ? 1.0 : 0.0);
+        A1(r, c) = m1 * w.G(r, c) + Interval(r == c ? 1.0 : 0.0);
+      }
+      I3(r, r) = Interval(1.0);
+    }
+    try {
+      const IMatrix E = mul(solvePreconditioned<Interval>(Am, I3), solvePreconditioned<Interval>(A1, I3));
+      const double direct = (Interval(m1 - m0) * sigmaMaxBracket(mul(mul(w.Y, E), w.J))).hi();
+      term = tighter(term, direct);
+    } catch (const std::domain_error&) {
+    }
+    return term;
+  } catch (const std::domain_error&) {  // M-bar or I + m G not proved regular (InconclusiveBound too)
+    return kInf;
+  }
+}
+
+// The square-root bound of alpha_M1 (upperCore) with alpha_M2 = lambda_max(M_pi^-1) replaced,
+// where the payload's Jacobian J has one column e exactly 0 over the box (the PUMA's flange
+// axis, with the payload on it): then B = m^1/2 J^T has row e zero, and with r the other rows,
+// M_pi = [A b; b^T d] (the e row last), S = A - b b^T / d its Schur complement,
+//   M_pi^-1 B = [S^-1 B_r; -b^T S^-1 B_r / d],   ||M_pi^-1 B|| <= (1 + ||b||^2 / d^2)^1/2 ||S^-1 B_r||,
+// and S = S-bar + B_r B_r^T >= B_r B_r^T gives ||S^-1 B_r||^2 <= lambda_max(S^-1). S >= lam I
+// holds where M_pi - lam diag(1_r, 0) is positive definite (Schur again), proved with
+// alpha_M2's relative bounds at the box's lightest masses (S only grows with M_pi). So
+//   ||X||^2 <= (1 + ||b||^2 / d^2) / lam  m ||J||^2,
+// and this returns the factor (1 + ||b||^2 / d^2) / lam, +inf where it is not proved. b and d
+// are M-bar's (row e of B B^T is zero). lambda_max(S^-1) is the wrist's, not the flange's
+// inertia about its own axis, which alpha_M2 carries: some 30 times smaller on the PUMA.
+double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
+  const Eigen::Index n = J.cols();
+  int e = -1, zeros = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (isZero(J(0, i)) && isZero(J(1, i)) && isZero(J(2, i))) {
+      e = static_cast<int>(i);
+      ++zeros;
+    }
+  if (zeros != 1) return kInf;
+  const VecX<Interval> light = lightestMasses(p, L, box);
+  const DualSlots slots = dualSlots(L, light);
+  if (slots.count > kMaxDual) return kInf;
+  try {
+    const SplitDual GD = splitDual(gMatrix<IDual>(p, QuantityKind::AlphaM2, L, dualsOver(light, slots)), slots);
+    const Centred ct = centredOffsets(light);
+    IMatrix Mc = -gMatrix<Interval>(p, QuantityKind::AlphaM2, L, ct.C), Mbox = -GD.value;
+    std::vector<IMatrix> DM(GD.D.size());
+    for (size_t i = 0; i < GD.D.size(); ++i) DM[i] = -GD.D[i];
+    // lam from the centre's S in floating point, proved at a fraction of it
+    const Eigen::MatrixXd Mm = symmetricMidpoint(Mc);
+    Eigen::MatrixXd Sc(n - 1, n - 1);
+    std::vector<Eigen::Index> r;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (i != e) r.push_back(i);
+    for (Eigen::Index a = 0; a < n - 1; ++a)
+      for (Eigen::Index b = 0; b < n - 1; ++b) Sc(a, b) = Mm(r[a], r[b]) - Mm(r[a], e) * Mm(r[b], e) / Mm(e, e);
+    const double lc = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Sc, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    if (!(lc > 0.0)) return kInf;
+    // ||b||^2 and d over the box (the natural enclosure met with the mean-value one)
+    Interval b2(0.0), d = Mbox(e, e);
+    {
+      Interval dmv = Mc(e, e);
+      for (size_t i = 0; i < DM.size(); ++i)
+        if (!isZero(ct.T(i))) dmv += DM[i](e, e) * ct.T(i);
+      d = meet(d, dmv);
+    }
+    for (Eigen::Index a : r) {
+      Interval bmv = Mc(a, e);
+      for (size_t i = 0; i < DM.size(); ++i)
+        if (!isZero(ct.T(i))) bmv += DM[i](a, e) * ct.T(i);
+      b2 += sqr(Interval(meet(Mbox(a, e), bmv).mag()));
+    }
+    if (!(d.lo() > 0.0)) return kInf;
+    for (double frac : {0.8, 0.4}) {
+      const double lam = frac * lc;
+      IMatrix Ms = Mc, Mb = Mbox;
+      for (Eigen::Index a : r) {
+        Ms(a, a) -= Interval(lam);
+        Mb(a, a) -= Interval(lam);
+      }
+      double lmin = lambdaMinRelative(Ms, Mb, DM, ct.T);
+      if (!(lmin > 0.0)) {
+        try {
+          lmin = lambdaMinRelativeSecondOrder(Ms, DM, ct.T);
+        } catch (const std::domain_error&) {
+        }
+      }
+      if (lmin > 0.0) return ((Interval(1.0) + b2 / sqr(Interval(d.lo()))) / Interval(lam)).hi();
+    }
+  } catch (const std::domain_error&) {
+  }
+  return kInf;
+}
+
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                 bool second_order, int* split_dim, double enough) {
+                 bool second_order, int* split_dim, double enough, bool woodbury_mass) {
   if (split_dim) *split_dim = -1;
+  if (k == QuantityKind::AlphaM1 && L.np && woodbury_mass) {
+    const PayloadSite site = payloadSite(p);
+    const int im = site.body >= 0 ? L.n + L.nv + p.uncertainty->payloadMass() : -1;
+    // the mass's range by payloadMassTerm, the rest at its top; on a narrow range the mean-value
+    // form over the whole box (the mass one of its variables) is second order and cheaper alone
+    const double m_range = im >= 0 ? p.uncertainty->box()(im - L.n - L.nv).width() : 0.0;
+    if (im >= 0 && box(im).lo() < box(im).hi() && box(im).width() > m_range / 16.0) {
+      int smear = -1;
+      const double dm = payloadMassTerm(p, L, site, box, &smear);
+      if (!std::isfinite(dm)) {  // M-bar not proved regular: the direct form alone, split where M-bar smears most
+        int sd_all = -1;
+        const double all = upperCore(p, k, L, box, second_order, &sd_all, enough, false);
+        if (split_dim) *split_dim = smear >= 0 && !(all <= enough) ? smear : sd_all;
+        return all;
+      }
+      {
+        VecX<Interval> top = box;
+        top(im) = Interval(box(im).hi());
+        int sd = -1;
+        const double main = upperCore(p, k, L, top, second_order, &sd, enough - dm);
+        if (split_dim) {  // the mass where its term is more than the rest's excess over the centre
+          const double fc = quantityAt(p, k, L, centre(top));
+          *split_dim = !(dm <= main - fc) ? im : sd;
+        }
+        const double u = (Interval(main) + Interval(dm)).hi();
+        if (u <= enough) return u;
+        // not settled: the enclosure over the whole box (the mass a variable of its mean-value
+        // form) may still be tighter, on boxes where M-bar's solve is only just proved regular
+        int sd_all = -1;
+        const double all = upperCore(p, k, L, box, second_order, &sd_all, enough, /*woodbury_mass=*/false);
+        if (!(all < u)) return u;
+        if (split_dim) *split_dim = sd_all;
+        return all;
+      }
+    }
+  }
   const int N = L.size();
   if (dualSlots(L, box).count > kMaxDual) second_order = false;
   double lam = kInf;
@@ -2189,6 +2574,22 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       if (split_dim && *split_dim < 0) *split_dim = std::isfinite(m2) ? kSplitWidestAll : m2_split;
       const double smax = sigmaMaxDeltaM(p, L, box);
       if (std::isfinite(m2) && std::isfinite(smax)) lam = tighter(lam, sqr(Interval(smax) * Interval(m2)).hi());
+      const PayloadSite site = payloadSite(p);
+      if (std::isfinite(m2) && site.body >= 0 && nominalInertiasPsd(p.robot())) {
+        // X = M_pi^-1 B B^T with B = m^1/2 J^T and M_pi = M-bar + B B^T >= B B^T (M-bar >= 0), so
+        // B^T M_pi^-1 B <= I and B^T M_pi^-2 B <= lambda_max(M_pi^-1) B^T M_pi^-1 B: hence
+        //   ||X|| <= ||M_pi^-1 B|| ||B|| <= (alpha_M2 m lambda_max(J J^T))^1/2,
+        // the square root of the ratio bound above (whose sigma_max(M-bar - M_pi) is m ||J||^2)
+        VecX<Interval> q = box.head(L.n);
+        zeroInvariantAngles(L, q);
+        const IMatrix J = payloadJacobian<Interval>(p, site, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
+        const double sJ = symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper;
+        const Interval mtop(box(L.n + L.nv + p.uncertainty->payloadMass()).hi());
+        if (std::isfinite(sJ)) {
+          lam = tighter(lam, (Interval(m2) * mtop * Interval(std::max(sJ, 0.0))).hi());
+          lam = tighter(lam, (Interval(payloadSchurFactor(p, L, box, J)) * mtop * Interval(std::max(sJ, 0.0))).hi());
+        }
+      }
       if (std::isfinite(m2) && m2 > 0.0) {
         const double lmin = (Interval(1.0) / Interval(m2)).lo();
         const double centred = m1Centred(p, L, box, lmin);

@@ -124,6 +124,10 @@ struct QuantityResult {
 double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 // The same for a layout computed once (layoutOf(p, k)): for callers that evaluate many points.
 double quantityAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const Eigen::VectorXd& z);
+// alpha_M1 at z (its layout) by Woodbury's form X = -Y P J, which the enclosures use where a
+// point-mass payload is the only change to the bodies; NaN where it is not. quantityAt's direct
+// form M_pi^-1 (M-bar - M_pi) is the independent computation the tests compare it with.
+double alphaM1WoodburyAt(const BoundsProblem& p, const Eigen::VectorXd& z);
 // Is z in W x V x Pi (floating-point test, as for witnesses)?
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z);

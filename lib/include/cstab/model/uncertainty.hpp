@@ -70,6 +70,12 @@ class UncertainModel {
   // The payload's mass index (its centre of mass follows at +1..+3), or -1. At zero payload mass
   // nothing depends on its centre of mass.
   int payloadMass() const { return payload_; }
+  //! The link that carries the payload (empty without one).
+  const std::string& payloadLink() const { return payload_link_; }
+  // True when the payload is the only change to the body parameters (no link's mass, centre of
+  // mass or inertia varies): then M_pi = M-bar + m J_p^T J_p with J_p the Jacobian of the
+  // payload's point (a rank-3 update; friction does not enter M).
+  bool onlyPayloadInBodies() const { return payload_ >= 0 && links_.empty(); }
   // True when the body of joint j, with everything this set can change in it or add to it, is
   // symmetric about the joint's axis for every pi in the box: then turning it about that axis
   // changes neither its spatial inertia nor M_pi (nor M-bar, which is the same body at the
