@@ -1117,6 +1117,71 @@ TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wi
   CHECK(worst <= 25.0);
 }
 
+TEST_CASE("the global lambda_min bound holds at every configuration and is exact for parallel axes without mass",
+          "[bounds][soundness]") {
+  // theta_dot^T M theta_dot >= sum_b mu_b ||omega_b||^2 >= lambda_min(N) ||theta_dot||^2
+  // (globalLambdaMin): all axes parallel is the worst case, so a planar arm whose links have no
+  // mass and isotropic inertias has M = N and meets the bound exactly
+  {
+    const RobotModel m = loadUrdfChain("data/robots/panda.urdf", "panda_link1", "panda_link8");
+    const double lg = globalLambdaMin(m);
+    CHECK(lg > 0.0);
+    std::mt19937 rng(83);
+    const VecX<Interval> lim = Workspace(m, WorkspaceSpec{}, "panda").limitBox();
+    double lmin = std::numeric_limits<double>::infinity();
+    for (int t = 0; t < 20000; ++t) {
+      Eigen::VectorXd q(m.dof());
+      for (int i = 0; i < m.dof(); ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
+      const Eigen::MatrixXd M = massMatrix(m, forwardKinematics<double>(m, q));
+      lmin = std::min(lmin, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues()(0));
+    }
+    INFO("Panda: bound " << lg << ", sampled lambda_min " << lmin);
+    CHECK(lg <= lmin);
+    CHECK(lg >= 0.05 * lmin);  // loose, but not vacuous
+  }
+  {
+    std::ifstream in(std::filesystem::current_path() / "data/robots/planar2r.urdf");
+    std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto replace = [&](const std::string& from, const std::string& to) {
+      const size_t at = urdf.find(from);
+      REQUIRE(at != std::string::npos);
+      urdf.replace(at, from.size(), to);
+    };
+    replace("<mass value=\"2.0\"/>", "<mass value=\"0\"/>");
+    replace("<mass value=\"1.5\"/>", "<mass value=\"0\"/>");
+    replace("ixx=\"0.0001\" ixy=\"0\" ixz=\"0\" iyy=\"0.041666666666666664\" iyz=\"0\" izz=\"0.041666666666666664\"",
+            "ixx=\"0.04\" ixy=\"0\" ixz=\"0\" iyy=\"0.04\" iyz=\"0\" izz=\"0.04\"");
+    replace("ixx=\"0.0001\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.02\"",
+            "ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.02\"");
+    const std::string path = (std::filesystem::temp_directory_path() / "cstab-test-massless-2r.urdf").string();
+    std::ofstream(path) << urdf;
+    const RobotModel m = loadUrdfChain(path, "base_link", "tool");
+    // M = [[0.06, 0.02], [0.02, 0.02]] at every theta: lambda_min = 0.04 - sqrt(0.0008)
+    const double exact = 0.04 - std::sqrt(0.0008);
+    const Eigen::MatrixXd M = massMatrix(m, forwardKinematics<double>(m, Eigen::Vector2d(0.3, -1.2)));
+    CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues()(0) == Approx(exact).epsilon(1e-12));
+    CHECK(globalLambdaMin(m) <= exact);
+    CHECK(globalLambdaMin(m) == Approx(exact).epsilon(1e-9));
+  }
+  {  // the PUMA's first link has the singular inertia diag(0, 0, 0.35): no bound
+    const RobotModel m = loadUrdfChain("data/robots/puma560.urdf", "base_link", "flange");
+    CHECK(globalLambdaMin(m) == 0.0);
+  }
+}
+
+TEST_CASE("alpha_M2 and alpha_M1 of the 7-joint arm are finite on boxes of any width, and hold", "[bounds][soundness]") {
+  // globalLambdaMin bounds alpha_M2 on every box (the relative bounds need narrow ones on the
+  // Panda: none of its 0.4 rad boxes had a finite bound before), and alpha_M1's square-root
+  // bound takes it with a configuration-independent ||J|| (payloadJacobianNorm2)
+  for (QuantityKind k : {QuantityKind::AlphaM2, QuantityKind::AlphaM1}) {
+    int tried = 0;
+    const int finite = boxesHold("data/problems/panda.yaml", k, 0.2, 8, 89, 97, 300, 0.0, 0.0, nullptr, &tried);
+    INFO(quantityKey(k) << ": " << finite << " of " << tried << " boxes finite");
+    CHECK(tried >= 6);
+    CHECK(finite == tried);
+  }
+}
+
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
   const Setup s("data/problems/minnesota2.yaml");
   CertifyOptions opt;

@@ -642,6 +642,52 @@ bool nominalInertiasPsd(const RobotModel& m) {
   return true;
 }
 
+// A lower bound on lambda_min(M-bar(theta)) at every theta, for a chain of revolute joints
+// whose bodies all have central inertias proved positive definite (0 otherwise). The kinetic
+// energy of body b is at least 1/2 omega_b^T I_b omega_b >= 1/2 mu_b ||omega_b||^2, mu_b the
+// sum of its parts' smallest central principal inertias, and omega_b = sum_{i <= b} z_i
+// theta_dot_i. So theta_dot^T M theta_dot >= sum_b mu_b ||omega_b||^2, and with
+// theta_dot_b = +-||omega_b - omega_{b-1}|| / ||z_b|| (omega_0 = 0) the worst case over every
+// sequence of vectors omega_b, coordinate by coordinate, is that of all axes parallel:
+//   lambda_min(M) >= lambda_min(N) min_b ||z_b||^2,   N_ij = sum_{b >= max(i, j)} mu_b,
+// N = Delta^-T diag(mu) Delta^-1 with Delta the difference operator. Configuration-independent,
+// so loose (the Panda: several times below its smallest eigenvalue over W), but it holds on
+// boxes of any width, where the bounds that rest on M at the box's centre prove nothing.
+}  // namespace
+
+double globalLambdaMin(const RobotModel& m) {
+  const int n = m.dof();
+  if (n == 0) return 0.0;
+  std::vector<double> mu(static_cast<size_t>(n), 0.0);
+  Interval zmin(kInf);
+  for (int b = 0; b < n; ++b) {
+    const ChainJoint& j = m.joints[static_cast<size_t>(b)];
+    if (j.kind != JointKind::Revolute) return 0.0;
+    const Eigen::Vector3d& a = j.axis;
+    const Interval a2 = sqr(Interval(a(0))) + sqr(Interval(a(1))) + sqr(Interval(a(2)));
+    zmin = Interval(std::min(zmin.lo(), a2.lo()));
+    Interval mub(0.0);
+    for (const LinkPart& part : j.parts) {
+      IMatrix I(3, 3);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) I(r, c) = Interval(part.nominal.inertia(r, c));
+      if (!(part.nominal.inertia == part.nominal.inertia.transpose())) return 0.0;
+      mub += Interval(std::max(0.0, symmetricEigenvalueBounds(I).min_lower));
+    }
+    mu[static_cast<size_t>(b)] = mub.lo();
+  }
+  IMatrix N(n, n);
+  std::vector<Interval> nu(static_cast<size_t>(n + 1), Interval(0.0));  // nu_k = sum_{b >= k} mu_b
+  for (int k = n - 1; k >= 0; --k) nu[static_cast<size_t>(k)] = nu[static_cast<size_t>(k + 1)] + Interval(mu[static_cast<size_t>(k)]);
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < n; ++c) N(i, c) = nu[static_cast<size_t>(std::max(i, c))];
+  const double lN = symmetricEigenvalueBounds(N).min_lower;
+  if (!(lN > 0.0) || !(zmin.lo() > 0.0)) return 0.0;
+  return (Interval(lN) * zmin).lo();
+}
+
+namespace {
+
 template <class S> MatX<S> matMul(const MatX<S>& A, const MatX<S>& B) {  // left to right, no blocking
   MatX<S> C(A.rows(), B.cols());
   for (Eigen::Index i = 0; i < A.rows(); ++i)
@@ -682,6 +728,26 @@ MatX<S> payloadJacobian(const BoundsProblem& p, const PayloadSite& site, const s
 // mass enters through the 3 x 3 P only, not through an n x n solve with M_pi over the mass's
 // range, whose interval hull (the wrist's entries growing many times over) swamps the solve.
 // dP/dm = (I + m G)^-2 >= 0, so P is Loewner-increasing in m (payloadMassTerm).
+// An upper bound on ||J||^2 (payloadJacobian) at every configuration, for wide boxes where J's
+// interval enclosure is poor: column i is z_i x (p - o_i), and ||p - o_i|| is at most the sum of
+// the joint offsets between joint i and the payload's body plus ||p|| in that body (the triangle
+// inequality along the chain), so ||J||^2 <= ||J||_F^2 <= sum_i ||z_i||^2 ||p - o_i||^2. +inf
+// with a prismatic joint.
+double payloadJacobianNorm2(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi) {
+  const RobotModel& m = p.robot();
+  const int pm = p.uncertainty->payloadMass();
+  auto norm = [](const Vec3<Interval>& v) { return sqrt_nonneg(sqr(v(0)) + sqr(v(1)) + sqr(v(2))); };
+  const Vec3<Interval> c(Interval(pi(pm + 1).mag()), Interval(pi(pm + 2).mag()), Interval(pi(pm + 3).mag()));
+  Interval reach = norm(detail::cast3<Interval>(site.p)) + norm(c);  // ||R c|| = ||c||
+  Interval f2(0.0);
+  for (int i = site.body; i >= 0; --i) {  // reach: from joint i's origin to the payload's point
+    const ChainJoint& j = m.joints[static_cast<size_t>(i)];
+    if (j.kind != JointKind::Revolute) return kInf;
+    f2 += (sqr(Interval(j.axis(0))) + sqr(Interval(j.axis(1))) + sqr(Interval(j.axis(2)))) * sqr(reach);
+    reach += norm(detail::cast3<Interval>(j.p_origin));  // joint i's origin in body i-1's frame
+  }
+  return f2.hi();
+}
 template <class S> struct PayloadWoodbury {
   MatX<S> J, Y, G;
 };
@@ -2583,7 +2649,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         VecX<Interval> q = box.head(L.n);
         zeroInvariantAngles(L, q);
         const IMatrix J = payloadJacobian<Interval>(p, site, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
-        const double sJ = symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper;
+        const double sJ = std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
+                                   payloadJacobianNorm2(p, site, VecX<Interval>(box.tail(L.np))));
         const Interval mtop(box(L.n + L.nv + p.uncertainty->payloadMass()).hi());
         if (std::isfinite(sJ)) {
           lam = tighter(lam, (Interval(m2) * mtop * Interval(std::max(sJ, 0.0))).hi());
@@ -2600,6 +2667,11 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   }
   if (std::isnan(lam)) lam = kInf;
   if (k == QuantityKind::BetaKin) lam = std::min(lam, L.x_norm2_over_w);  // over the box's part in W
+  if (k == QuantityKind::AlphaM2 && (!p.uncertain() || p.uncertainty->onlyPayloadInBodies())) {
+    // a payload only adds to M: lambda_min(M_pi) >= lambda_min(M-bar) >= globalLambdaMin, any box
+    const double lg = globalLambdaMin(p.robot());
+    if (lg > 0.0) lam = tighter(lam, -lg);
+  }
   return phiUpper(phiOf(k), lam);
 }
 }  // namespace

@@ -128,6 +128,10 @@ double quantityAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& 
 // point-mass payload is the only change to the bodies; NaN where it is not. quantityAt's direct
 // form M_pi^-1 (M-bar - M_pi) is the independent computation the tests compare it with.
 double alphaM1WoodburyAt(const BoundsProblem& p, const Eigen::VectorXd& z);
+// A lower bound on lambda_min(M-bar(theta)) that holds at every theta (revolute joints, every
+// body's central inertia positive definite; 0 otherwise): alpha_M2's enclosure on boxes of any
+// width where no payload-free body parameter is uncertain.
+double globalLambdaMin(const RobotModel& m);
 // Is z in W x V x Pi (floating-point test, as for witnesses)?
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z);
