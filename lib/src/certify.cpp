@@ -655,17 +655,17 @@ bool nominalInertiasPsd(const RobotModel& m) {
 // boxes of any width, where the bounds that rest on M at the box's centre prove nothing.
 }  // namespace
 
-double globalLambdaMin(const RobotModel& m) {
+double globalLambdaMin(const RobotModel& m) try {
   const int n = m.dof();
   if (n == 0) return 0.0;
   std::vector<double> mu(static_cast<size_t>(n), 0.0);
-  Interval zmin(kInf);
+  double zmin = kInf;  // min_b ||z_b||^2, rounded down
   for (int b = 0; b < n; ++b) {
     const ChainJoint& j = m.joints[static_cast<size_t>(b)];
     if (j.kind != JointKind::Revolute) return 0.0;
     const Eigen::Vector3d& a = j.axis;
     const Interval a2 = sqr(Interval(a(0))) + sqr(Interval(a(1))) + sqr(Interval(a(2)));
-    zmin = Interval(std::min(zmin.lo(), a2.lo()));
+    zmin = std::min(zmin, a2.lo());
     Interval mub(0.0);
     for (const LinkPart& part : j.parts) {
       IMatrix I(3, 3);
@@ -682,8 +682,10 @@ double globalLambdaMin(const RobotModel& m) {
   for (int i = 0; i < n; ++i)
     for (int c = 0; c < n; ++c) N(i, c) = nu[static_cast<size_t>(std::max(i, c))];
   const double lN = symmetricEigenvalueBounds(N).min_lower;
-  if (!(lN > 0.0) || !(zmin.lo() > 0.0)) return 0.0;
-  return (Interval(lN) * zmin).lo();
+  if (!(lN > 0.0) || !(zmin > 0.0)) return 0.0;
+  return (Interval(lN) * Interval(zmin)).lo();
+} catch (const std::domain_error&) {  // no eigenvalue bound formed (InconclusiveBound): no bound
+  return 0.0;
 }
 
 namespace {
