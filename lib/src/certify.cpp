@@ -2354,7 +2354,7 @@ double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const Vari
 // 0 <= Delta <= D = P(m1) - P(m0) for every theta and c of the box. So
 //   ||X(m)|| <= ||X(m1)|| + ||Y Delta^1/2|| ||Delta^1/2 J||
 //            <= ||X(m1)|| + sqrt(lambda_max(Y D Y^T) lambda_max(J^T D J)),
-// or, without the Cauchy-Schwarz step (tighter by 2-4x on the PUMA's wide boxes),
+// or, without the Cauchy-Schwarz step (tighter on the PUMA's wide boxes in a probe),
 //   X(m) - X(m1) = (m1 - m) Y (I + m G)^-1 (I + m1 G)^-1 J,   ||.|| <= (m1 - m0) sup ||...||,
 // and this returns the smaller second term's supremum over the box: the rest of the box is
 // enclosed at m = m1 alone. It needs I + m G regular for every m in [m0, m1] (for the
