@@ -1162,6 +1162,14 @@ TEST_CASE("the global lambda_min bound holds at every configuration and is exact
     CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues()(0) == Approx(exact).epsilon(1e-12));
     CHECK(globalLambdaMin(m) <= exact);
     CHECK(globalLambdaMin(m) == Approx(exact).epsilon(1e-9));
+    // a negative mass takes kinetic energy away (M_22 = 0.02 - 0.1 * 0.2^2 here) below what the
+    // inertias alone give: the bound needs every body physical and gives none otherwise
+    replace("<mass value=\"0\"/>\n      <inertia ixx=\"0.02\"", "<mass value=\"-0.1\"/>\n      <inertia ixx=\"0.02\"");
+    std::ofstream(path) << urdf;
+    const RobotModel neg = loadUrdfChain(path, "base_link", "tool");
+    const Eigen::MatrixXd Mn = massMatrix(neg, forwardKinematics<double>(neg, Eigen::Vector2d(0.3, -1.2)));
+    CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mn).eigenvalues()(0) < exact);
+    CHECK(globalLambdaMin(neg) == 0.0);
   }
   {  // the PUMA's first link has the singular inertia diag(0, 0, 0.35): no bound
     const RobotModel m = loadUrdfChain("data/robots/puma560.urdf", "base_link", "flange");

@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include <limits>
 #include <random>
 
 using namespace cstab;
@@ -116,4 +118,42 @@ TEST_CASE("no bound from a matrix the eigensolver cannot handle: InconclusiveBou
   S(0, 1) = S(1, 0) = Interval(1e308);
   CHECK_THROWS_AS(symmetricEigenvalueBounds(S), InconclusiveBound);
   CHECK_THROWS_AS(symmetricEigenvalueBounds(S), std::domain_error);
+}
+
+TEST_CASE("a 3 x 3 inertia is proved semidefinite by all its principal minors, never when it is indefinite", "[linalg]") {
+  // singular but semidefinite (the PUMA's link 1): accepted
+  CHECK(provedPositiveSemidefinite3(Eigen::Vector3d(0.0, 0.0, 0.35).asDiagonal()));
+  CHECK(provedPositiveSemidefinite3(Eigen::Matrix3d::Zero()));
+  // indefinite with every leading principal minor 0 (0, 0, 0): a leading-minors test would pass it
+  CHECK_FALSE(provedPositiveSemidefinite3(Eigen::Vector3d(0.0, 1.0, -1.0).asDiagonal()));
+  Eigen::Matrix3d asym = Eigen::Matrix3d::Identity();
+  asym(0, 1) = 1e-3;  // not symmetric: not an inertia
+  CHECK_FALSE(provedPositiveSemidefinite3(asym));
+  Eigen::Matrix3d nan = Eigen::Matrix3d::Identity();
+  nan(2, 2) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(provedPositiveSemidefinite3(nan));
+  // random rotations of diag(l): definite ones (lambda_min >= 1e-6) pass, indefinite ones never
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int definite = 0, indefinite = 0;
+  for (int t = 0; t < 2000; ++t) {
+    Eigen::Matrix3d A;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) A(i, j) = U(rng);
+    const Eigen::Matrix3d Q = Eigen::HouseholderQR<Eigen::Matrix3d>(A).householderQ();
+    Eigen::Vector3d l(std::abs(U(rng)), std::abs(U(rng)), t % 2 ? 1e-6 + std::abs(U(rng)) : -1e-9 * (1 + t % 7));
+    Eigen::Matrix3d I = Q * l.asDiagonal() * Q.transpose();
+    I = (0.5 * (I + I.transpose())).eval();
+    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues()(0);
+    INFO("lambda_min " << lmin);
+    if (lmin < -1e-12) {
+      ++indefinite;
+      CHECK_FALSE(provedPositiveSemidefinite3(I));
+    } else if (lmin > 1e-7) {
+      ++definite;
+      CHECK(provedPositiveSemidefinite3(I));
+    }
+  }
+  CHECK(definite > 900);
+  CHECK(indefinite > 900);
 }

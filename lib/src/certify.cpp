@@ -603,13 +603,7 @@ template <class S> VecX<Interval> valueCentre(const VecX<S>& z) {
   return c;
 }
 
-// The body that carries the payload and its link's placement there, where a point-mass payload
-// is the only change to the bodies (UncertainModel::onlyPayloadInBodies); body -1 otherwise.
-struct PayloadSite {
-  int body = -1;
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-};
+// The site of a point-mass payload that is the only change to the bodies (VariableLayout::payload)
 PayloadSite payloadSite(const BoundsProblem& p) {
   PayloadSite s;
   if (!p.uncertain() || !p.uncertainty->onlyPayloadInBodies()) return s;
@@ -629,16 +623,8 @@ PayloadSite payloadSite(const BoundsProblem& p) {
 // sum_b J_b^T I_b J_b >= 0 at every theta, with no proof per box.
 bool nominalInertiasPsd(const RobotModel& m) {
   for (const ChainJoint& j : m.joints)
-    for (const LinkPart& part : j.parts) {
-      const Eigen::Matrix3d& I = part.nominal.inertia;
-      if (!(part.nominal.mass >= 0.0) || !(I == I.transpose())) return false;
-      // semidefinite iff every principal minor is >= 0 (a link may have a singular inertia, such
-      // as the PUMA's first, diag(0, 0, 0.35))
-      const Interval a(I(0, 0)), b(I(1, 1)), c(I(2, 2)), d(I(0, 1)), e(I(0, 2)), f(I(1, 2));
-      const Interval det = a * (b * c - f * f) - d * (d * c - f * e) + e * (d * f - b * e);
-      for (const Interval& minor : {a, b, c, a * b - d * d, a * c - e * e, b * c - f * f, det})
-        if (!(minor.lo() >= 0.0)) return false;
-    }
+    for (const LinkPart& part : j.parts)
+      if (!(part.nominal.mass >= 0.0) || !provedPositiveSemidefinite3(part.nominal.inertia)) return false;
   return true;
 }
 
@@ -657,7 +643,9 @@ bool nominalInertiasPsd(const RobotModel& m) {
 
 double globalLambdaMin(const RobotModel& m) try {
   const int n = m.dof();
-  if (n == 0) return 0.0;
+  // the kinetic energy bound below needs every body's to be >= 0: a non-physical inertia (an
+  // indefinite one, a negative mass) gives no bound
+  if (n == 0 || !nominalInertiasPsd(m)) return 0.0;
   std::vector<double> mu(static_cast<size_t>(n), 0.0);
   double zmin = kInf;  // min_b ||z_b||^2, rounded down
   for (int b = 0; b < n; ++b) {
@@ -671,8 +659,7 @@ double globalLambdaMin(const RobotModel& m) try {
       IMatrix I(3, 3);
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) I(r, c) = Interval(part.nominal.inertia(r, c));
-      if (!(part.nominal.inertia == part.nominal.inertia.transpose())) return 0.0;
-      mub += Interval(std::max(0.0, symmetricEigenvalueBounds(I).min_lower));
+      mub += Interval(std::max(0.0, symmetricEigenvalueBounds(I).min_lower));  // >= 0: proved semidefinite
     }
     mu[static_cast<size_t>(b)] = mub.lo();
   }
@@ -764,14 +751,19 @@ PayloadWoodbury<S> payloadWoodbury(const BoundsProblem& p, const PayloadSite& si
     for (int c2 = a + 1; c2 < 3; ++c2) w.G(c2, a) = w.G(a, c2);  // each encloses the same entry
   return w;
 }
+template <class S> MatX<S> identityPlus(const MatX<S>& G, const S& mass) {  // I + m G
+  MatX<S> A(G.rows(), G.cols());
+  for (Eigen::Index a = 0; a < G.rows(); ++a)
+    for (Eigen::Index c = 0; c < G.cols(); ++c) A(a, c) = G(a, c) * mass + S(a == c ? 1.0 : 0.0);
+  return A;
+}
+template <class S> MatX<S> scaledIdentity(Eigen::Index n, const S& mass) {  // m I
+  MatX<S> B = MatX<S>::Constant(n, n, S(0.0));
+  for (Eigen::Index a = 0; a < n; ++a) B(a, a) = mass;
+  return B;
+}
 template <class S> MatX<S> payloadP(const MatX<S>& G, const S& mass) {  // m (I + m G)^-1
-  MatX<S> A(3, 3), B(3, 3);
-  for (int a = 0; a < 3; ++a)
-    for (int c = 0; c < 3; ++c) {
-      A(a, c) = G(a, c) * mass + S(a == c ? 1.0 : 0.0);
-      B(a, c) = a == c ? mass : S(0.0);
-    }
-  return solvePreconditioned<S>(A, B);
+  return solvePreconditioned<S>(identityPlus(G, mass), scaledIdentity<S>(G.rows(), mass));
 }
 
 // meet (above) for the values and derivatives of two enclosures of one function
@@ -894,7 +886,7 @@ MatX<S> gMatrix(const BoundsProblem& p, QuantityKind k, const VariableLayout& L,
       if constexpr (std::is_same_v<S, Interval> || std::is_same_v<S, IDual>) {
         // enclosures only: floating point (the witnesses, the soundness tests' samples) keeps the
         // direct form below, an independent computation of the same X
-        const PayloadSite site = payloadSite(p);
+        const PayloadSite& site = L.payload;
         if (site.body >= 0) {
           const VecX<S> pi = z.tail(L.np);
           MatX<S> Mbar = massMatrixLocal(m, step, nominalBodies<S>(m)), Mpi = massMatrixLocal(m, step, actualBodies());
@@ -1154,6 +1146,14 @@ Centred centredOffsets(const VecX<Interval>& box) {
   return out;
 }
 
+// The mean-value form Ac + sum_i D_i T_i of a matrix over a box (Centred's offsets T).
+IMatrix meanValueForm(const IMatrix& Ac, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
+  IMatrix A = Ac;
+  for (size_t i = 0; i < D.size(); ++i)
+    if (!isZero(T(static_cast<Eigen::Index>(i)))) A += D[i] * T(static_cast<Eigen::Index>(i));
+  return A;
+}
+
 // A matrix of interval duals in N variables as its value and its partial derivatives D_i.
 struct SplitDual {
   IMatrix value;
@@ -1352,6 +1352,13 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   L.drop_first = firstJointInvariant(p.robot(), k);
   L.drop_last = lastJointInvariant(p, k);
   if (k == QuantityKind::BetaKin) L.x_norm2_over_w = xNorm2OverW(*p.workspace);
+  if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) {
+    L.nominal_inertias_psd = nominalInertiasPsd(p.robot());
+    L.payload = payloadSite(p);
+    // a payload only adds to M: lambda_min(M_pi) >= lambda_min(M-bar) >= globalLambdaMin
+    if (k != QuantityKind::AlphaM && (!p.uncertain() || p.uncertainty->onlyPayloadInBodies()))
+      L.lambda_min_floor = globalLambdaMin(p.robot());
+  }
   if (L.drop_first && k == QuantityKind::AlphaDC) {  // (tried on alpha_M1's matrices: no gain)
     L.w_constraints = invariantConstraints(p);
     L.w_multipliers = L.w_constraints.radial || L.w_constraints.height;
@@ -1391,9 +1398,9 @@ double quantityAt(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd&
 }
 
 double alphaM1WoodburyAt(const BoundsProblem& p, const Eigen::VectorXd& z) {
-  const PayloadSite site = payloadSite(p);
-  if (site.body < 0) return std::numeric_limits<double>::quiet_NaN();
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
+  const PayloadSite& site = L.payload;
+  if (site.body < 0) return std::numeric_limits<double>::quiet_NaN();
   const RobotModel& m = p.robot();
   Eigen::VectorXd q = z.head(L.n);
   zeroInvariantAngles(L, q);
@@ -2369,8 +2376,8 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
   const int im = L.n + L.nv + p.uncertainty->payloadMass();
   VecX<Interval> q = box.head(L.n);
   zeroInvariantAngles(L, q);
-  VecX<Interval> qc(L.n);
-  for (int i = 0; i < L.n; ++i) qc(i) = Interval(q(i).mid());
+  VecX<Interval> qc = centredOffsets(box).C.head(L.n);
+  zeroInvariantAngles(L, qc);
   try {
     if (!(symmetricEigenvalueBounds(massMatrixLocal(m, jointSteps(m, qc, 1), nominalBodies<Interval>(m))).min_lower > 0.0))
       return kInf;
@@ -2407,13 +2414,8 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
     // D = m1 (I + m1 G)^-1 - m0 (I + m0 G)^-1 = (m1 - m0) [(I + m0 G)(I + m1 G)]^-1 (the factors
     // commute): one solve, without the cancellation of two enclosures that each carry G's width
     const Interval m0(box(im).lo()), m1(box(im).hi());
-    IMatrix A(3, 3), B = IMatrix::Constant(3, 3, Interval(0.0));
-    const IMatrix G2 = mul(w.G, w.G);
-    for (int a = 0; a < 3; ++a) {
-      for (int c = 0; c < 3; ++c) A(a, c) = (m0 + m1) * w.G(a, c) + m0 * m1 * G2(a, c) + Interval(a == c ? 1.0 : 0.0);
-      B(a, a) = m1 - m0;
-    }
-    const IMatrix D = solvePreconditioned<Interval>(A, B);
+    const IMatrix D = solvePreconditioned<Interval>(IMatrix(identityPlus(w.G, m0 + m1) + mul(w.G, w.G) * (m0 * m1)),
+                                                    scaledIdentity(3, m1 - m0));
     const IMatrix Jt = w.J.transpose(), Yt = w.Y.transpose();
     const double a = symmetricEigenvalueBounds(mul(mul(w.Y, D), Yt)).max_upper;
     const double b = symmetricEigenvalueBounds(mul(mul(Jt, D), w.J)).max_upper;
@@ -2421,17 +2423,10 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
     if (std::isfinite(a) && std::isfinite(b)) term = sqrt_nonneg(Interval(std::max(a, 0.0)) * Interval(std::max(b, 0.0))).hi();
     // or directly: X(m) - X(m1) = (m1 - m) Y (I + m G)^-1 (I + m1 G)^-1 J, with (I + m G)^-1
     // enclosed over the mass's range
-    IMatrix Am(3, 3), A1(3, 3), I3 = IMatrix::Constant(3, 3, Interval(0.0));
-    const Interval mr(box(im).lo(), box(im).hi());
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) {
-        Am(r, c) = mr * w.G(r, c) + Interval(r == c ? 1.0 : 0.0);
-        A1(r, c) = m1 * w.G(r, c) + Interval(r == c ? 1.0 : 0.0);
-      }
-      I3(r, r) = Interval(1.0);
-    }
+    const IMatrix I3 = scaledIdentity(3, Interval(1.0));
     try {
-      const IMatrix E = mul(solvePreconditioned<Interval>(Am, I3), solvePreconditioned<Interval>(A1, I3));
+      const IMatrix E = mul(solvePreconditioned<Interval>(identityPlus(w.G, Interval(box(im).lo(), box(im).hi())), I3),
+                            solvePreconditioned<Interval>(identityPlus(w.G, m1), I3));
       const double direct = (Interval(m1 - m0) * sigmaMaxBracket(mul(mul(w.Y, E), w.J))).hi();
       term = tighter(term, direct);
     } catch (const std::domain_error&) {
@@ -2483,19 +2478,10 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     const double lc = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Sc, Eigen::EigenvaluesOnly).eigenvalues()(0);
     if (!(lc > 0.0)) return kInf;
     // ||b||^2 and d over the box (the natural enclosure met with the mean-value one)
-    Interval b2(0.0), d = Mbox(e, e);
-    {
-      Interval dmv = Mc(e, e);
-      for (size_t i = 0; i < DM.size(); ++i)
-        if (!isZero(ct.T(i))) dmv += DM[i](e, e) * ct.T(i);
-      d = meet(d, dmv);
-    }
-    for (Eigen::Index a : r) {
-      Interval bmv = Mc(a, e);
-      for (size_t i = 0; i < DM.size(); ++i)
-        if (!isZero(ct.T(i))) bmv += DM[i](a, e) * ct.T(i);
-      b2 += sqr(Interval(meet(Mbox(a, e), bmv).mag()));
-    }
+    const IMatrix Mmv = meanValueForm(Mc, DM, ct.T);
+    const Interval d = meet(Mbox(e, e), Mmv(e, e));
+    Interval b2(0.0);
+    for (Eigen::Index a : r) b2 += sqr(Interval(meet(Mbox(a, e), Mmv(a, e)).mag()));
     if (!(d.lo() > 0.0)) return kInf;
     for (double frac : {0.8, 0.4}) {
       const double lam = frac * lc;
@@ -2522,7 +2508,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
                  bool second_order, int* split_dim, double enough, bool woodbury_mass) {
   if (split_dim) *split_dim = -1;
   if (k == QuantityKind::AlphaM1 && L.np && woodbury_mass) {
-    const PayloadSite site = payloadSite(p);
+    const PayloadSite& site = L.payload;
     const int im = site.body >= 0 ? L.n + L.nv + p.uncertainty->payloadMass() : -1;
     // the mass's range by payloadMassTerm, the rest at its top; on a narrow range the mean-value
     // form over the whole box (the mass one of its variables) is second order and cheaper alone
@@ -2642,8 +2628,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       if (split_dim && *split_dim < 0) *split_dim = std::isfinite(m2) ? kSplitWidestAll : m2_split;
       const double smax = sigmaMaxDeltaM(p, L, box);
       if (std::isfinite(m2) && std::isfinite(smax)) lam = tighter(lam, sqr(Interval(smax) * Interval(m2)).hi());
-      const PayloadSite site = payloadSite(p);
-      if (std::isfinite(m2) && site.body >= 0 && nominalInertiasPsd(p.robot())) {
+      const PayloadSite& site = L.payload;
+      if (std::isfinite(m2) && site.body >= 0 && L.nominal_inertias_psd) {
         // X = M_pi^-1 B B^T with B = m^1/2 J^T and M_pi = M-bar + B B^T >= B B^T (M-bar >= 0), so
         // B^T M_pi^-1 B <= I and B^T M_pi^-2 B <= lambda_max(M_pi^-1) B^T M_pi^-1 B: hence
         //   ||X|| <= ||M_pi^-1 B|| ||B|| <= (alpha_M2 m lambda_max(J J^T))^1/2,
@@ -2669,11 +2655,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   }
   if (std::isnan(lam)) lam = kInf;
   if (k == QuantityKind::BetaKin) lam = std::min(lam, L.x_norm2_over_w);  // over the box's part in W
-  if (k == QuantityKind::AlphaM2 && (!p.uncertain() || p.uncertainty->onlyPayloadInBodies())) {
-    // a payload only adds to M: lambda_min(M_pi) >= lambda_min(M-bar) >= globalLambdaMin, any box
-    const double lg = globalLambdaMin(p.robot());
-    if (lg > 0.0) lam = tighter(lam, -lg);
-  }
+  if (k == QuantityKind::AlphaM2 && L.lambda_min_floor > 0.0) lam = tighter(lam, -L.lambda_min_floor);  // any box
   return phiUpper(phiOf(k), lam);
 }
 }  // namespace

@@ -100,4 +100,13 @@ Interval sigmaMaxBracket(const IMatrix& M) {
 
 Interval sigmaMaxBracket(const Eigen::MatrixXd& M) { return sigmaMaxBracket(toInterval(M)); }
 
+bool provedPositiveSemidefinite3(const Eigen::Matrix3d& I) {
+  if (!(I == I.transpose())) return false;  // NaN entries fail here too
+  const Interval a(I(0, 0)), b(I(1, 1)), c(I(2, 2)), d(I(0, 1)), e(I(0, 2)), f(I(1, 2));
+  const Interval det = a * (b * c - f * f) - d * (d * c - f * e) + e * (d * f - b * e);
+  for (const Interval& minor : {a, b, c, a * b - d * d, a * c - e * e, b * c - f * f, det})
+    if (!(minor.lo() >= 0.0)) return false;
+  return true;
+}
+
 }  // namespace cstab

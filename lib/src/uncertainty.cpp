@@ -1,23 +1,13 @@
 #include "cstab/model/uncertainty.hpp"
 
 #include "cstab/errors.hpp"
+#include "cstab/numeric/linalg_bounds.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace cstab {
 
-namespace {
-// Is the symmetric 3 x 3 matrix I (a URDF inertia) proved positive semidefinite? Zero, or its
-// leading principal minors proved positive in interval arithmetic (then it is definite).
-bool inertiaIsPositiveSemidefinite(const Eigen::Matrix3d& I) {
-  if (I.isZero(0.0)) return true;
-  const Interval a(I(0, 0)), b(I(1, 1)), c(I(2, 2)), d(I(0, 1)), e(I(0, 2)), f(I(1, 2));
-  const Interval m2 = a * b - d * d;
-  const Interval m3 = a * (b * c - f * f) - d * (d * c - f * e) + e * (d * f - b * e);
-  return a.lo() > 0.0 && m2.lo() > 0.0 && m3.lo() > 0.0 && I(0, 1) == I(1, 0) && I(0, 2) == I(2, 0) && I(1, 2) == I(2, 1);
-}
-}  // namespace
 
 UncertainModel::UncertainModel(const RobotModel& robot, const UncertaintySpec& spec, const std::string& where) {
   auto at = [&](int line) { return where + (line > 0 ? ":" + std::to_string(line) : std::string()); };
@@ -42,7 +32,7 @@ UncertainModel::UncertainModel(const RobotModel& robot, const UncertaintySpec& s
     LinkParams lp;
     lp.link = l.link;
     if (l.mass) lp.mass = add(l.link + ".mass", *l.mass, part->nominal.mass);
-    if (l.mass && (l.inertia || inertiaIsPositiveSemidefinite(part->nominal.inertia))) growing_masses_.push_back(lp.mass);
+    if (l.mass && (l.inertia || provedPositiveSemidefinite3(part->nominal.inertia))) growing_masses_.push_back(lp.mass);
     if (l.com_offset) {
       const char* ax[3] = {"x", "y", "z"};
       for (int k = 0; k < 3; ++k) {

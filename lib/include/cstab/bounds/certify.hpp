@@ -84,6 +84,15 @@ struct InvariantConstraints {
 // joint 1's frame (InvariantConstraints::in_joint_frame). Interval enclosure.
 Vec3<Interval> invariantFrame(const InvariantConstraints& ic, const Vec3<Interval>& x);
 // How a quantity's variables z are laid out: theta (n), then theta_dot (nv), then pi (np).
+// Where a point-mass payload is the only change to the bodies (UncertainModel::
+// onlyPayloadInBodies): the chain body that carries it (-1 otherwise) and its link's placement
+// in that body's frame.
+struct PayloadSite {
+  int body = -1;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+};
+
 struct VariableLayout {
   int n = 0, nv = 0, np = 0;
   // The quantity does not depend on theta_1 (theta_n): it is held at 0 in the enclosures and
@@ -101,6 +110,15 @@ struct VariableLayout {
   // vertex and the height range's larger end, rounded upwards), +inf where W does not bound
   // every translational task row. The enclosures take the smaller of it and their own bound.
   double x_norm2_over_w = std::numeric_limits<double>::infinity();
+  // alpha_M, alpha_M1, alpha_M2: facts of the problem alone that the mass-matrix enclosures use
+  // on every box, computed once here rather than per box.
+  // Every nominal body has a mass >= 0 and a central inertia proved positive semidefinite
+  // (provedPositiveSemidefinite3), so M-bar(theta) >= 0 at every theta.
+  bool nominal_inertias_psd = false;
+  // A lower bound on lambda_min(M_pi) at every theta and pi (globalLambdaMin where the payload is
+  // the only uncertain body, or there is none; 0 for no bound).
+  double lambda_min_floor = 0.0;
+  PayloadSite payload;
   // The enclosures hold only over the part of a box in W x V x Pi, not over all of it.
   bool inDomainOnly() const { return inner_speeds || w_multipliers || x_norm2_over_w < std::numeric_limits<double>::infinity(); }
   int size() const { return n + nv + np; }

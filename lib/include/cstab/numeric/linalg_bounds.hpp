@@ -44,4 +44,11 @@ EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S);
 Interval sigmaMaxBracket(const IMatrix& M);
 Interval sigmaMaxBracket(const Eigen::MatrixXd& M);
 
+// True when the 3 x 3 matrix I is exactly symmetric and proved positive semidefinite: every
+// principal minor (the three diagonal entries, the three 2 x 2 ones and the determinant) has a
+// non-negative lower end in interval arithmetic. All of them, not the leading ones only, so
+// that a singular inertia such as diag(0, 0, 0.35) (the PUMA's link 1) passes and
+// diag(1, 0, -1) does not. For a rigid body's central inertia (URDF <inertia>).
+bool provedPositiveSemidefinite3(const Eigen::Matrix3d& I);
+
 }  // namespace cstab
