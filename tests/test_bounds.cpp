@@ -1190,6 +1190,21 @@ TEST_CASE("alpha_M2 and alpha_M1 of the 7-joint arm are finite on boxes of any w
   }
 }
 
+TEST_CASE("alpha_M2 of the 7-joint arm: M's rotational part bounds it near the value on boxes of 0.1 rad, and holds",
+          "[bounds][soundness]") {
+  // lambda_min(M) >= lambda_min(K), K the mass matrix of the central inertias alone: the
+  // Panda's smallest eigenvalue is mostly the wrist's rotation, and K's enclosures hold on
+  // boxes where M's relative bounds prove nothing and only globalLambdaMin (some 6 times below
+  // the value) is left
+  double worst = 0.0;
+  int tried = 0;
+  const int finite = boxesHold("data/problems/panda.yaml", QuantityKind::AlphaM2, 0.05, 12, 61, 67, 300, 0.0, 0.0, &worst, &tried);
+  INFO(finite << " of " << tried << " boxes finite; largest upper / sampled max " << worst);
+  CHECK(tried >= 10);
+  CHECK(finite == tried);
+  CHECK(worst <= 2.0);
+}
+
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
   const Setup s("data/problems/minnesota2.yaml");
   CertifyOptions opt;

@@ -1356,8 +1356,10 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
     L.nominal_inertias_psd = nominalInertiasPsd(p.robot());
     L.payload = payloadSite(p);
     // a payload only adds to M: lambda_min(M_pi) >= lambda_min(M-bar) >= globalLambdaMin
-    if (k != QuantityKind::AlphaM && (!p.uncertain() || p.uncertainty->onlyPayloadInBodies()))
+    if (k != QuantityKind::AlphaM && (!p.uncertain() || p.uncertainty->onlyPayloadInBodies())) {
       L.lambda_min_floor = globalLambdaMin(p.robot());
+      L.rotational_floor = L.nominal_inertias_psd;
+    }
   }
   if (L.drop_first && k == QuantityKind::AlphaDC) {  // (tried on alpha_M1's matrices: no gain)
     L.w_constraints = invariantConstraints(p);
@@ -2437,6 +2439,52 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
   }
 }
 
+// M's rotational part K(theta) = sum_b J_w,b^T R_b I_b R_b^T J_w,b, J_w,b the angular-velocity
+// Jacobian of body b and I_b its central inertia: the mass matrix of the bodies with their
+// masses set to 0 and their central inertias kept (the inertia about any point of a massless
+// body). M - K is the mass matrix of point masses m_b at the centres of mass, >= 0 when every
+// m_b >= 0; so lambda_min(M-bar) >= lambda_min(K). On the Panda the wrist's smallest
+// eigenvalue is mostly rotational: over W, lambda_min(K) was 0.82-0.93 of lambda_min(M-bar) in
+// a throwaway probe, against 0.15 for globalLambdaMin. K's entries are inertias, with no lever
+// arms, and vary with the axes' directions alone: its enclosures hold on far wider boxes.
+template <class S> std::vector<BodyParams<S>> rotationalBodies(const RobotModel& m) {
+  std::vector<BodyParams<S>> out(static_cast<size_t>(m.dof()));
+  for (int j = 0; j < m.dof(); ++j) {
+    BodyParams<S>& b = out[static_cast<size_t>(j)];
+    b.m = S(0.0);
+    b.h = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+    b.I_O = detail::cast3<S>(m.joints[static_cast<size_t>(j)].body.inertia);
+  }
+  return out;
+}
+
+// A lower bound on lambda_min(K) over the box's angles by alpha_M2's relative bounds (first
+// and second order), -inf where no positive one forms. With VariableLayout::rotational_floor,
+// a lower bound on lambda_min(M_pi) too.
+double rotationalLambdaMin(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  const RobotModel& m = p.robot();
+  const VecX<Interval> qbox = box.head(L.n);
+  const DualSlots slots = dualSlots(L, qbox);
+  if (slots.count > kMaxDual) return -kInf;
+  try {
+    VecX<IDual> qd = dualsOver(qbox, slots);
+    zeroInvariantAngles(L, qd);
+    const SplitDual KD = splitDual(massMatrixLocal(m, jointSteps(m, qd, 1), rotationalBodies<IDual>(m)), slots);
+    const Centred ct = centredOffsets(qbox);
+    VecX<Interval> qc = ct.C;
+    zeroInvariantAngles(L, qc);
+    const IMatrix Kc = massMatrixLocal(m, jointSteps(m, qc, 1), rotationalBodies<Interval>(m));
+    double lb = lambdaMinRelative(Kc, KD.value, KD.D, ct.T);
+    try {
+      lb = std::max(lb, lambdaMinRelativeSecondOrder(Kc, KD.D, ct.T));
+    } catch (const std::domain_error&) {
+    }
+    return lb;
+  } catch (const std::domain_error&) {
+    return -kInf;
+  }
+}
+
 // The square-root bound of alpha_M1 (upperCore) with alpha_M2 = lambda_max(M_pi^-1) replaced,
 // where the payload's Jacobian J has one column e exactly 0 over the box (the PUMA's flange
 // axis, with the payload on it): then B = m^1/2 J^T has row e zero, and with r the other rows,
@@ -2655,6 +2703,14 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   }
   if (std::isnan(lam)) lam = kInf;
   if (k == QuantityKind::BetaKin) lam = std::min(lam, L.x_norm2_over_w);  // over the box's part in W
+  // lambda_min(M_pi) >= lambda_min(M-bar) >= lambda_min(K), where M's own bound is unsettled and
+  // more than 1.25 times the centre's value: K is below M, so only a loose bound of M leaves it
+  // room (the PUMA's alpha_M2 boxes, within 1e-3 of the value, would pay for it and gain nothing)
+  if (k == QuantityKind::AlphaM2 && L.rotational_floor && !(phiUpper(phiOf(k), lam) <= enough) &&
+      !(phiUpper(phiOf(k), lam) <= 1.25 * quantityAt(p, k, L, centre(box)))) {
+    const double lk = rotationalLambdaMin(p, L, box);
+    if (lk > 0.0) lam = tighter(lam, -lk);
+  }
   if (k == QuantityKind::AlphaM2 && L.lambda_min_floor > 0.0) lam = tighter(lam, -L.lambda_min_floor);  // any box
   return phiUpper(phiOf(k), lam);
 }

@@ -118,6 +118,9 @@ struct VariableLayout {
   // A lower bound on lambda_min(M_pi) at every theta and pi (globalLambdaMin where the payload is
   // the only uncertain body, or there is none; 0 for no bound).
   double lambda_min_floor = 0.0;
+  // Under the same condition, with nominal_inertias_psd: lambda_min(M_pi) >= lambda_min(K), K
+  // the rotational part of M-bar (the central inertias alone), enclosed per box.
+  bool rotational_floor = false;
   PayloadSite payload;
   // The enclosures hold only over the part of a box in W x V x Pi, not over all of it.
   bool inDomainOnly() const { return inner_speeds || w_multipliers || x_norm2_over_w < std::numeric_limits<double>::infinity(); }
