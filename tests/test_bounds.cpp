@@ -952,7 +952,26 @@ TEST_CASE("a mass only makes M grow: lambda_min(M_pi) is least at the lightest m
                                 "uncertainty: {links: {forearm: {mass: [1.0, 3.0], com_offset: [[-0.05, 0.05], 0, 0], "
                                 "inertia: {ixx: [0.01, 0.02], iyy: 0.01, izz: 0.002, ixy: 0, ixz: 0, iyz: 0}}}}\n"));
   CHECK(expl.u.growingMasses().size() == 1);  // an explicit inertia: a point mass at the centre of mass
-  for (const Setup* s : {&puma, &elbow, &expl}) {
+  // a thin rod's inertia, semidefinite and singular (no inertia about its axis), scaled with its
+  // mass: it grows too (every principal minor >= 0; a leading-minor test refused it)
+  std::string rod_path;
+  {
+    std::ifstream in(std::filesystem::current_path() / "data/robots/elbow3.urdf");
+    std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "ixx=\"0.002\" ixy=\"0.0002\" ixz=\"0\" iyy=\"0.015\"";
+    const size_t at = urdf.find(from);
+    REQUIRE(at != std::string::npos);
+    urdf.replace(at, from.size(), "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0.015\"");
+    const std::string urdf_path = (std::filesystem::temp_directory_path() / "cstab-test-elbow3-rod.urdf").string();
+    std::ofstream(urdf_path) << urdf;
+    rod_path = (std::filesystem::temp_directory_path() / "cstab-test-elbow3-rod.yaml").string();
+    std::ofstream(rod_path) << "robot: {urdf: " << urdf_path << ", base: base_link, tip: tool, task_space: [x, y, z]}\n"
+                            << "workspace: {polygon: [[0.30, -0.15], [0.50, -0.15], [0.50, 0.15], [0.30, 0.15]]}\n"
+                            << "uncertainty: {links: {forearm: {mass: [1.0, 3.0]}}}\n";
+  }
+  const Setup rod(rod_path);
+  CHECK(rod.u.growingMasses().size() == 1);
+  for (const Setup* s : {&puma, &elbow, &expl, &rod}) {
     const VecX<Interval> P = s->u.box();
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
