@@ -1036,6 +1036,21 @@ static int boxesHold(const char* path, QuantityKind k, double h, int count, unsi
   return finite;
 }
 
+// boxesHold over `count` boxes (up to: rejection sampling in W): at least min_tried of them, a
+// finite bound on at least finite_share of those, and none more than `within` times its sampled
+// maximum.
+static void checkBoxes(const char* path, QuantityKind k, double h, int count, unsigned seed_w, unsigned seed, int samples,
+                double param_h, int min_tried, double finite_share, double within) {
+  double worst = 0.0;
+  int tried = 0;
+  const int finite = boxesHold(path, k, h, count, seed_w, seed, samples, 0.0, param_h, &worst, &tried);
+  INFO(path << " " << quantityKey(k) << ": " << finite << " of " << tried << " boxes finite; largest upper / sampled max "
+            << worst);
+  CHECK(tried >= min_tried);
+  CHECK(finite >= finite_share * tried);
+  CHECK(worst <= within);
+}
+
 TEST_CASE("alpha_M2 of the 6-joint arm: the deflated eigenvalue bound is finite on small boxes and holds", "[bounds][soundness]") {
   // The PUMA's M has eigenvalues from about 3 down to 4e-5 (the flange's inertia about its
   // axis): one absolute perturbation radius over M's trailing block never proves lambda_min > 0
@@ -1107,14 +1122,7 @@ TEST_CASE("alpha_M1 with a point-mass payload: Woodbury's form holds over wide p
     }
     CHECK(compared > 50);
   }
-  double worst = 0.0;
-  int tried = 0;
-  const int finite =
-      boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.005, 12, 59, 61, 400, 0.0, 0.25, &worst, &tried);
-  INFO(finite << " of " << tried << " boxes finite; largest upper / sampled max " << worst);
-  CHECK(tried >= 10);
-  CHECK(finite == tried);
-  CHECK(worst <= 4.0);
+  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.005, 12, 59, 61, 400, 0.25, 10, 1.0, 4.0);
 }
 
 TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wide boxes and stay within 25x",
@@ -1126,14 +1134,7 @@ TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wi
   // that axis (payloadSchurFactor). 0.2 rad boxes over the whole payload set: the largest upper /
   // sampled maximum was 2857 with the ratio, 34.9 with the first square-root bound alone, 18.4
   // with both.
-  double worst = 0.0;
-  int tried = 0;
-  const int finite =
-      boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 0.0, &worst, &tried);
-  INFO(finite << " of " << tried << " boxes finite; largest upper / sampled max " << worst);
-  CHECK(tried >= 10);
-  CHECK(2 * finite >= tried);
-  CHECK(worst <= 25.0);
+  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 10, 0.5, 25.0);
 }
 
 TEST_CASE("the global lambda_min bound holds at every configuration and is exact for parallel axes without mass",
@@ -1215,13 +1216,7 @@ TEST_CASE("alpha_M2 of the 7-joint arm: M's rotational part bounds it near the v
   // Panda's smallest eigenvalue is mostly the wrist's rotation, and K's enclosures hold on
   // boxes where M's relative bounds prove nothing and only globalLambdaMin (some 6 times below
   // the value) is left
-  double worst = 0.0;
-  int tried = 0;
-  const int finite = boxesHold("data/problems/panda.yaml", QuantityKind::AlphaM2, 0.05, 12, 61, 67, 300, 0.0, 0.0, &worst, &tried);
-  INFO(finite << " of " << tried << " boxes finite; largest upper / sampled max " << worst);
-  CHECK(tried >= 10);
-  CHECK(finite == tried);
-  CHECK(worst <= 2.0);
+  checkBoxes("data/problems/panda.yaml", QuantityKind::AlphaM2, 0.05, 12, 61, 67, 300, 0.0, 10, 1.0, 2.0);
 }
 
 TEST_CASE("the paper's grid under-estimates; the certified bracket contains every grid value", "[bounds][grid]") {
