@@ -83,7 +83,6 @@ struct InvariantConstraints {
 // The tip's position x (base frame) in the frame where ic's constraints are stated: x itself, or
 // joint 1's frame (InvariantConstraints::in_joint_frame). Interval enclosure.
 Vec3<Interval> invariantFrame(const InvariantConstraints& ic, const Vec3<Interval>& x);
-// How a quantity's variables z are laid out: theta (n), then theta_dot (nv), then pi (np).
 // Where a point-mass payload is the only change to the bodies (UncertainModel::
 // onlyPayloadInBodies): the chain body that carries it (-1 otherwise) and its link's placement
 // in that body's frame.
@@ -93,6 +92,7 @@ struct PayloadSite {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
 };
 
+// How a quantity's variables z are laid out: theta (n), then theta_dot (nv), then pi (np).
 struct VariableLayout {
   int n = 0, nv = 0, np = 0;
   // The quantity does not depend on theta_1 (theta_n): it is held at 0 in the enclosures and
