@@ -1182,8 +1182,9 @@ TEST_CASE("the global lambda_min bound holds at every configuration and is exact
     CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues()(0) == Approx(exact).epsilon(1e-12));
     CHECK(globalLambdaMin(m) <= exact);
     CHECK(globalLambdaMin(m) == Approx(exact).epsilon(1e-9));
-    // a negative mass takes kinetic energy away (M_22 = 0.02 - 0.1 * 0.2^2 here) below what the
-    // inertias alone give: the bound needs every body physical and gives none otherwise
+    // a negative mass takes kinetic energy away below what the inertias alone give (lumped with
+    // the massless tool, link 2 becomes -0.1 kg at its joint, 0.5 m from the shoulder: M_11 =
+    // 0.06 - 0.1 * 0.25): the bound needs every body physical and gives none otherwise
     replace("<mass value=\"0\"/>\n      <inertia ixx=\"0.02\"", "<mass value=\"-0.1\"/>\n      <inertia ixx=\"0.02\"");
     std::ofstream(path) << urdf;
     const RobotModel neg = loadUrdfChain(path, "base_link", "tool");
@@ -1191,7 +1192,7 @@ TEST_CASE("the global lambda_min bound holds at every configuration and is exact
     CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mn).eigenvalues()(0) < exact);
     CHECK(globalLambdaMin(neg) == 0.0);
   }
-  {  // the PUMA's first link has the singular inertia diag(0, 0, 0.35): no bound
+  {  // the PUMA's first link has the singular inertia diag(0, 0, 0.35): mu_1 = 0 makes N singular, no bound
     const RobotModel m = loadUrdfChain("data/robots/puma560.urdf", "base_link", "flange");
     CHECK(globalLambdaMin(m) == 0.0);
   }

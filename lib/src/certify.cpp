@@ -607,6 +607,7 @@ template <class S> VecX<Interval> valueCentre(const VecX<S>& z) {
 PayloadSite payloadSite(const BoundsProblem& p) {
   PayloadSite s;
   if (!p.uncertain() || !p.uncertainty->onlyPayloadInBodies()) return s;
+  if (!(p.uncertainty->box()(p.uncertainty->payloadMass()).lo() >= 0.0)) return s;  // the forms need m >= 0
   const RobotModel& m = p.robot();
   for (int j = 0; j < m.dof(); ++j)
     for (const LinkPart& part : m.joints[static_cast<size_t>(j)].parts)
@@ -628,24 +629,52 @@ bool nominalInertiasPsd(const RobotModel& m) {
   return true;
 }
 
-// A lower bound on lambda_min(M-bar(theta)) at every theta, for a chain of revolute joints
-// whose bodies all have central inertias proved positive definite (0 otherwise). The kinetic
-// energy of body b is at least 1/2 omega_b^T I_b omega_b >= 1/2 mu_b ||omega_b||^2, mu_b the
-// sum of its parts' smallest central principal inertias, and omega_b = sum_{i <= b} z_i
-// theta_dot_i. So theta_dot^T M theta_dot >= sum_b mu_b ||omega_b||^2, and with
-// theta_dot_b = +-||omega_b - omega_{b-1}|| / ||z_b|| (omega_0 = 0) the worst case over every
-// sequence of vectors omega_b, coordinate by coordinate, is that of all axes parallel:
+// The central inertia I_O - [h]^T [h] / m of a body (m, h = m c, I_O about its frame's origin),
+// enclosed: for every member of the body's enclosure the central inertia of that member. Throws
+// std::domain_error where it is not formed: a mass not proved >= 0, or one that may be 0 with a
+// first moment that may not.
+Mat3<Interval> centralInertia(const BodyParams<Interval>& b) {
+  if (!(b.m.lo() >= 0.0)) throw std::domain_error("centralInertia: a mass not proved >= 0");
+  if (b.m.hi() == 0.0) {  // no mass: no point-mass part, if no first moment either
+    for (int r = 0; r < 3; ++r)
+      if (!isZero(b.h(r))) throw std::domain_error("centralInertia: a first moment without mass");
+    return b.I_O;
+  }
+  const Interval hh = sqr(b.h(0)) + sqr(b.h(1)) + sqr(b.h(2));
+  Mat3<Interval> I = b.I_O;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) I(r, c) -= (Interval(r == c ? 1.0 : 0.0) * hh - b.h(r) * b.h(c)) / b.m;  // throws if m may be 0
+  return I;
+}
+
+// The bodies below M_pi at every theta and pi, where the payload is the only uncertain body or
+// there is none: the same parameters that alpha_M2's enclosures use (the uncertainty set's
+// bodies, from the URDF's parts in interval arithmetic, with no payload; else the chain's lumped
+// bodies), so that M_pi - M(these) is exactly a point mass's mass matrix, >= 0.
+std::vector<BodyParams<Interval>> bodiesBelowMpi(const BoundsProblem& p) {
+  if (!p.uncertain()) return nominalBodies<Interval>(p.robot());
+  VecX<Interval> pi0(p.uncertainty->dim());
+  const Eigen::VectorXd nom = p.uncertainty->nominalPoint();
+  for (Eigen::Index i = 0; i < pi0.size(); ++i) pi0(i) = Interval(nom(i));
+  pi0(p.uncertainty->payloadMass()) = Interval(0.0);  // a payload of mass 0 adds nothing
+  return p.uncertainty->bodies<Interval>(p.robot(), pi0);
+}
+
+// A lower bound on lambda_min(M(theta)) at every theta, M the mass matrix of `bodies` on the
+// chain's revolute joints; 0 where none forms. The kinetic energy of body b is
+// 1/2 m_b ||v_c||^2 + 1/2 omega_b^T I_b omega_b >= 1/2 mu_b ||omega_b||^2, mu_b >= 0 a lower bound
+// on the smallest eigenvalue of its central inertia I_b (centralInertia; no bound unless every
+// m_b >= 0 and every mu_b >= 0 is proved), and omega_b = sum_{i <= b} z_i theta_dot_i. So
+// theta_dot^T M theta_dot >= sum_b mu_b ||omega_b||^2, and with theta_dot_b = +-||omega_b -
+// omega_{b-1}|| / ||z_b|| (omega_0 = 0) the worst case over every sequence of vectors omega_b,
+// coordinate by coordinate, is that of all axes parallel:
 //   lambda_min(M) >= lambda_min(N) min_b ||z_b||^2,   N_ij = sum_{b >= max(i, j)} mu_b,
 // N = Delta^-T diag(mu) Delta^-1 with Delta the difference operator. Configuration-independent,
 // so loose (the Panda: several times below its smallest eigenvalue over W), but it holds on
 // boxes of any width, where the bounds that rest on M at the box's centre prove nothing.
-}  // namespace
-
-double globalLambdaMin(const RobotModel& m) try {
+double globalLambdaMinOf(const RobotModel& m, const std::vector<BodyParams<Interval>>& bodies) try {
   const int n = m.dof();
-  // the kinetic energy bound below needs every body's to be >= 0: a non-physical inertia (an
-  // indefinite one, a negative mass) gives no bound
-  if (n == 0 || !nominalInertiasPsd(m)) return 0.0;
+  if (n == 0 || static_cast<int>(bodies.size()) != n) return 0.0;
   std::vector<double> mu(static_cast<size_t>(n), 0.0);
   double zmin = kInf;  // min_b ||z_b||^2, rounded down
   for (int b = 0; b < n; ++b) {
@@ -654,14 +683,10 @@ double globalLambdaMin(const RobotModel& m) try {
     const Eigen::Vector3d& a = j.axis;
     const Interval a2 = sqr(Interval(a(0))) + sqr(Interval(a(1))) + sqr(Interval(a(2)));
     zmin = std::min(zmin, a2.lo());
-    Interval mub(0.0);
-    for (const LinkPart& part : j.parts) {
-      IMatrix I(3, 3);
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) I(r, c) = Interval(part.nominal.inertia(r, c));
-      mub += Interval(std::max(0.0, symmetricEigenvalueBounds(I).min_lower));  // >= 0: proved semidefinite
-    }
-    mu[static_cast<size_t>(b)] = mub.lo();
+    const double lb = symmetricEigenvalueBounds(IMatrix(centralInertia(bodies[static_cast<size_t>(b)]))).min_lower;
+    // the kinetic energy bound needs every body's to be >= 0: a non-physical body gives no bound
+    if (!(lb >= 0.0)) return 0.0;
+    mu[static_cast<size_t>(b)] = lb;
   }
   IMatrix N(n, n);
   std::vector<Interval> nu(static_cast<size_t>(n + 1), Interval(0.0));  // nu_k = sum_{b >= k} mu_b
@@ -671,9 +696,12 @@ double globalLambdaMin(const RobotModel& m) try {
   const double lN = symmetricEigenvalueBounds(N).min_lower;
   if (!(lN > 0.0) || !(zmin > 0.0)) return 0.0;
   return (Interval(lN) * Interval(zmin)).lo();
-} catch (const std::domain_error&) {  // no eigenvalue bound formed (InconclusiveBound): no bound
+} catch (const std::domain_error&) {  // no central inertia or eigenvalue bound formed: no bound
   return 0.0;
 }
+}  // namespace
+
+double globalLambdaMin(const RobotModel& m) { return globalLambdaMinOf(m, nominalBodies<Interval>(m)); }
 
 namespace {
 
@@ -1356,9 +1384,17 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
     L.nominal_inertias_psd = nominalInertiasPsd(p.robot());
     L.payload = payloadSite(p);
     // a payload only adds to M: lambda_min(M_pi) >= lambda_min(M-bar) >= globalLambdaMin
-    if (k != QuantityKind::AlphaM && (!p.uncertain() || p.uncertainty->onlyPayloadInBodies())) {
-      L.lambda_min_floor = globalLambdaMin(p.robot());
-      L.rotational_floor = L.nominal_inertias_psd;
+    // (a payload's mass >= 0 is the parser's rule; checked again, as everything below rests on it)
+    const bool below_known = !p.uncertain() || (p.uncertainty->onlyPayloadInBodies() &&
+                                                p.uncertainty->box()(p.uncertainty->payloadMass()).lo() >= 0.0);
+    if (k != QuantityKind::AlphaM && below_known) {
+      const std::vector<BodyParams<Interval>> below = bodiesBelowMpi(p);
+      L.lambda_min_floor = globalLambdaMinOf(p.robot(), below);
+      try {
+        for (const BodyParams<Interval>& b : below) L.rotational_inertias.push_back(centralInertia(b));
+      } catch (const std::domain_error&) {  // a body with no central inertia: no such bound
+        L.rotational_inertias.clear();
+      }
     }
   }
   if (L.drop_first && k == QuantityKind::AlphaDC) {  // (tried on alpha_M1's matrices: no gain)
@@ -2440,27 +2476,27 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
 }
 
 // M's rotational part K(theta) = sum_b J_w,b^T R_b I_b R_b^T J_w,b, J_w,b the angular-velocity
-// Jacobian of body b and I_b its central inertia: the mass matrix of the bodies with their
-// masses set to 0 and their central inertias kept (the inertia about any point of a massless
-// body). M - K is the mass matrix of point masses m_b at the centres of mass, >= 0 when every
-// m_b >= 0; so lambda_min(M-bar) >= lambda_min(K). On the Panda the wrist's smallest
+// Jacobian of body b and I_b its inertia about its centre of mass (VariableLayout::
+// rotational_inertias: of the bodies below M_pi): the mass matrix of the bodies with their
+// masses set to 0 and these inertias kept (the inertia about any point of a massless body).
+// M_pi - K is at least the mass matrix of point masses m_b at the centres of mass, >= 0 for
+// masses >= 0; so lambda_min(M_pi) >= lambda_min(K). On the Panda the wrist's smallest
 // eigenvalue is mostly rotational: over W, lambda_min(K) was 0.82-0.93 of lambda_min(M-bar) in
 // a throwaway probe, against 0.15 for globalLambdaMin. K's entries are inertias, with no lever
-// arms, and vary with the axes' directions alone: its enclosures hold on far wider boxes.
-template <class S> std::vector<BodyParams<S>> rotationalBodies(const RobotModel& m) {
-  std::vector<BodyParams<S>> out(static_cast<size_t>(m.dof()));
-  for (int j = 0; j < m.dof(); ++j) {
-    BodyParams<S>& b = out[static_cast<size_t>(j)];
-    b.m = S(0.0);
-    b.h = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
-    b.I_O = detail::cast3<S>(m.joints[static_cast<size_t>(j)].body.inertia);
+// arms, and vary with the axes' directions alone: its enclosures hold on wider boxes.
+template <class S> std::vector<BodyParams<S>> rotationalBodies(const VariableLayout& L) {
+  std::vector<BodyParams<S>> out(L.rotational_inertias.size());
+  for (size_t j = 0; j < out.size(); ++j) {
+    out[j].m = S(0.0);
+    out[j].h = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) out[j].I_O(r, c) = S(L.rotational_inertias[j](r, c));
   }
   return out;
 }
 
 // A lower bound on lambda_min(K) over the box's angles by alpha_M2's relative bounds (first
-// and second order), -inf where no positive one forms. With VariableLayout::rotational_floor,
-// a lower bound on lambda_min(M_pi) too.
+// and second order), -inf where no positive one forms: a lower bound on lambda_min(M_pi) too.
 double rotationalLambdaMin(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   const RobotModel& m = p.robot();
   const VecX<Interval> qbox = box.head(L.n);
@@ -2469,11 +2505,11 @@ double rotationalLambdaMin(const BoundsProblem& p, const VariableLayout& L, cons
   try {
     VecX<IDual> qd = dualsOver(qbox, slots);
     zeroInvariantAngles(L, qd);
-    const SplitDual KD = splitDual(massMatrixLocal(m, jointSteps(m, qd, 1), rotationalBodies<IDual>(m)), slots);
+    const SplitDual KD = splitDual(massMatrixLocal(m, jointSteps(m, qd, 1), rotationalBodies<IDual>(L)), slots);
     const Centred ct = centredOffsets(qbox);
     VecX<Interval> qc = ct.C;
     zeroInvariantAngles(L, qc);
-    const IMatrix Kc = massMatrixLocal(m, jointSteps(m, qc, 1), rotationalBodies<Interval>(m));
+    const IMatrix Kc = massMatrixLocal(m, jointSteps(m, qc, 1), rotationalBodies<Interval>(L));
     double lb = lambdaMinRelative(Kc, KD.value, KD.D, ct.T);
     try {
       lb = std::max(lb, lambdaMinRelativeSecondOrder(Kc, KD.D, ct.T));
@@ -2706,12 +2742,12 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   // lambda_min(M_pi) >= lambda_min(M-bar) >= lambda_min(K), where M's own bound is unsettled and
   // more than 1.25 times the centre's value: K is below M, so only a loose bound of M leaves it
   // room (the PUMA's alpha_M2 boxes, within 1e-3 of the value, would pay for it and gain nothing)
-  if (k == QuantityKind::AlphaM2 && L.rotational_floor && !(phiUpper(phiOf(k), lam) <= enough) &&
+  if (k == QuantityKind::AlphaM2 && L.lambda_min_floor > 0.0) lam = tighter(lam, -L.lambda_min_floor);  // any box
+  if (k == QuantityKind::AlphaM2 && !L.rotational_inertias.empty() && !(phiUpper(phiOf(k), lam) <= enough) &&
       !(phiUpper(phiOf(k), lam) <= 1.25 * quantityAt(p, k, L, centre(box)))) {
     const double lk = rotationalLambdaMin(p, L, box);
     if (lk > 0.0) lam = tighter(lam, -lk);
   }
-  if (k == QuantityKind::AlphaM2 && L.lambda_min_floor > 0.0) lam = tighter(lam, -L.lambda_min_floor);  // any box
   return phiUpper(phiOf(k), lam);
 }
 }  // namespace

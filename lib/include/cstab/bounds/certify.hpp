@@ -118,9 +118,10 @@ struct VariableLayout {
   // A lower bound on lambda_min(M_pi) at every theta and pi (globalLambdaMin where the payload is
   // the only uncertain body, or there is none; 0 for no bound).
   double lambda_min_floor = 0.0;
-  // Under the same condition, with nominal_inertias_psd: lambda_min(M_pi) >= lambda_min(K), K
-  // the rotational part of M-bar (the central inertias alone), enclosed per box.
-  bool rotational_floor = false;
+  // Under the same condition: the central inertias (about each body's centre of mass, in its
+  // frame) of the bodies below M_pi, enclosed, with lambda_min(M_pi) >= lambda_min(K) for K the
+  // mass matrix of these inertias alone (its rotational part); empty for no such bound.
+  std::vector<Mat3<Interval>> rotational_inertias;
   PayloadSite payload;
   // The enclosures hold only over the part of a box in W x V x Pi, not over all of it.
   bool inDomainOnly() const { return inner_speeds || w_multipliers || x_norm2_over_w < std::numeric_limits<double>::infinity(); }
