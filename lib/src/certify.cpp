@@ -2481,8 +2481,8 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
 // masses set to 0 and these inertias kept (the inertia about any point of a massless body).
 // M_pi - K is at least the mass matrix of point masses m_b at the centres of mass, >= 0 for
 // masses >= 0; so lambda_min(M_pi) >= lambda_min(K). On the Panda the wrist's smallest
-// eigenvalue is mostly rotational: over W, lambda_min(K) was 0.82-0.93 of lambda_min(M-bar) in
-// a throwaway probe, against 0.15 for globalLambdaMin. K's entries are inertias, with no lever
+// eigenvalue is mostly rotational: over W, lambda_min(K) stayed close to lambda_min(M-bar) in a
+// throwaway probe, far above globalLambdaMin. K's entries are inertias, with no lever
 // arms, and vary with the axes' directions alone: its enclosures hold on wider boxes.
 template <class S> std::vector<BodyParams<S>> rotationalBodies(const VariableLayout& L) {
   std::vector<BodyParams<S>> out(L.rotational_inertias.size());
@@ -2739,10 +2739,10 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   }
   if (std::isnan(lam)) lam = kInf;
   if (k == QuantityKind::BetaKin) lam = std::min(lam, L.x_norm2_over_w);  // over the box's part in W
-  // lambda_min(M_pi) >= lambda_min(M-bar) >= lambda_min(K), where M's own bound is unsettled and
-  // more than 1.25 times the centre's value: K is below M, so only a loose bound of M leaves it
-  // room (the PUMA's alpha_M2 boxes, within 1e-3 of the value, would pay for it and gain nothing)
   if (k == QuantityKind::AlphaM2 && L.lambda_min_floor > 0.0) lam = tighter(lam, -L.lambda_min_floor);  // any box
+  // lambda_min(M_pi) >= lambda_min(M-bar) >= lambda_min(K), where M's own bound and the floor are
+  // unsettled and more than 1.25 times the centre's value: K is below M, so only a loose bound of
+  // M leaves it room (the PUMA's alpha_M2 boxes, within 1e-3 of the value, would pay and gain nothing)
   if (k == QuantityKind::AlphaM2 && !L.rotational_inertias.empty() && !(phiUpper(phiOf(k), lam) <= enough) &&
       !(phiUpper(phiOf(k), lam) <= 1.25 * quantityAt(p, k, L, centre(box)))) {
     const double lk = rotationalLambdaMin(p, L, box);
