@@ -19,7 +19,7 @@ cstab_test(test_problem test_problem.cpp)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
 cstab_test(test_model test_model.cpp)
-target_link_libraries(test_model PRIVATE cstab::model ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
+target_link_libraries(test_model PRIVATE cstab::model ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} gmpxx gmp)  # GMP: exact sums
 target_include_directories(test_model PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 
 cstab_test(test_domain test_domain.cpp)

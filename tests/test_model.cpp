@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <gmpxx.h>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -203,6 +204,64 @@ TEST_CASE("Jacobian against finite differences, M against the sum over links", "
       CHECK(relErr(massMatrix(m, f), Ms) < 1e-12);
     }
   }
+}
+
+// The bodies that certification uses are the exact sums of the URDF links' doubles, moved into
+// each body's frame: computed here in exact rational arithmetic (GMP) and required inside
+// nominalBodies<Interval>'s enclosures. The chain's lumped double bodies (ChainJoint::body) are
+// rounded, and on the PUMA they miss the exact sum: enclosing those instead fails this test.
+TEST_CASE("nominal bodies enclose the exact sum of the URDF links, which the lumped doubles miss", "[model][interval]") {
+  using Q = mpq_class;
+  int lumped_misses = 0, entries = 0;
+  for (const RobotCase& rc : kRobots) {
+    const RobotModel m = load(rc);
+    const std::vector<BodyParams<Interval>> nb = nominalBodies<Interval>(m);
+    REQUIRE(nb.size() == m.joints.size());
+    for (size_t j = 0; j < m.joints.size(); ++j) {
+      Q mass = 0;
+      Q h[3] = {0, 0, 0}, I[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+      for (const LinkPart& part : m.joints[j].parts) {
+        // centre of mass in the body frame c' = R c + p, central inertia R Ic R^T, then
+        // I_O = R Ic R^T + m (|c'|^2 1 - c' c'^T), h = m c'
+        Q c[3];
+        for (int r = 0; r < 3; ++r) {
+          c[r] = Q(part.p(r));
+          for (int k = 0; k < 3; ++k) c[r] += Q(part.R(r, k)) * Q(part.nominal.com(k));
+        }
+        const Q mp(part.nominal.mass);
+        const Q c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        mass += mp;
+        for (int r = 0; r < 3; ++r) {
+          h[r] += mp * c[r];
+          for (int k = 0; k < 3; ++k) {
+            Q rot = 0;
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b) rot += Q(part.R(r, a)) * Q(part.nominal.inertia(a, b)) * Q(part.R(k, b));
+            I[r][k] += rot + mp * ((r == k ? c2 : Q(0)) - c[r] * c[k]);
+          }
+        }
+      }
+      auto inside = [](const Interval& x, const Q& q) { return Q(x.lo()) <= q && q <= Q(x.hi()); };
+      const BodyParams<double> lumped = toParams<double>(m.joints[j].body);
+      auto count = [&](double v, const Q& q) {
+        ++entries;
+        if (Q(v) != q) ++lumped_misses;
+      };
+      INFO(rc.urdf << " body " << j);
+      CHECK(inside(nb[j].m, mass));
+      count(lumped.m, mass);
+      for (int r = 0; r < 3; ++r) {
+        CHECK(inside(nb[j].h(r), h[r]));
+        count(lumped.h(r), h[r]);
+        for (int k = 0; k < 3; ++k) {
+          CHECK(inside(nb[j].I_O(r, k), I[r][k]));
+          count(lumped.I_O(r, k), I[r][k]);
+        }
+      }
+    }
+  }
+  INFO(lumped_misses << " of " << entries << " lumped double parameters differ from the exact sums");
+  CHECK(lumped_misses > 0);
 }
 
 TEST_CASE("interval enclosures of M, J and C contain the values at 10^4 random points of each box",

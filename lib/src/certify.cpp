@@ -649,8 +649,8 @@ Mat3<Interval> centralInertia(const BodyParams<Interval>& b) {
 
 // The bodies below M_pi at every theta and pi, where the payload is the only uncertain body or
 // there is none: the same parameters that alpha_M2's enclosures use (the uncertainty set's
-// bodies, from the URDF's parts in interval arithmetic, with no payload; else the chain's lumped
-// bodies), so that M_pi - M(these) is exactly a point mass's mass matrix, >= 0.
+// bodies, from the URDF's parts in interval arithmetic, with no payload; else nominalBodies, the
+// same sums), so that M_pi - M(these) is exactly a point mass's mass matrix, >= 0.
 std::vector<BodyParams<Interval>> bodiesBelowMpi(const BoundsProblem& p) {
   if (!p.uncertain()) return nominalBodies<Interval>(p.robot());
   VecX<Interval> pi0(p.uncertainty->dim());

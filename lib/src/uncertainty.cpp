@@ -117,8 +117,11 @@ bool UncertainModel::bodySymmetricAboutAxis(const RobotModel& m, int j) const {
     return I(a, b) == 0.0 && I(a, c) == 0.0 && I(b, c) == 0.0 && I(b, a) == 0.0 && I(c, a) == 0.0 && I(c, b) == 0.0 &&
            I(b, b) == I(c, c);
   };
-  const RigidInertia& lumped = m.joints[j].body;  // the nominal body as M-bar uses it
-  if ((lumped.mass != 0.0 && (lumped.com(b) != 0.0 || lumped.com(c) != 0.0)) || !symmetricInertia(lumped.inertia))
+  // M-bar's body is the sum of the parts (nominalBodies), so checking every part suffices; a
+  // joint without parts (a model built by hand) has the lumped body instead
+  const RigidInertia& lumped = m.joints[j].body;
+  if (m.joints[j].parts.empty() &&
+      ((lumped.mass != 0.0 && (lumped.com(b) != 0.0 || lumped.com(c) != 0.0)) || !symmetricInertia(lumped.inertia)))
     return false;
   for (const LinkPart& part : m.joints[j].parts) {
     const LinkParams* lp = nullptr;

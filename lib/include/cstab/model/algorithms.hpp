@@ -9,10 +9,12 @@
 #pragma once
 
 #include "cstab/model/robot.hpp"
+#include "cstab/numeric/interval.hpp"
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace cstab {
@@ -155,14 +157,15 @@ template <class S> struct BodyParams {
   Mat3<S> I_O;
 };
 
+// In S's arithmetic throughout (h = m c, I_O = I_c - m [c]x^2), so that for an interval S
+// the result encloses the exact parameters of the part's doubles.
 template <class S> BodyParams<S> toParams(const RigidInertia& b) {
   BodyParams<S> r;
   r.m = S(b.mass);
-  const Eigen::Vector3d h = b.mass * b.com;
-  r.h = detail::cast3<S>(h);
-  Eigen::Matrix3d C;
-  C << 0.0, -b.com(2), b.com(1), b.com(2), 0.0, -b.com(0), -b.com(1), b.com(0), 0.0;
-  r.I_O = detail::cast3<S>(Eigen::Matrix3d(b.inertia - b.mass * C * C));
+  const Vec3<S> c = detail::cast3<S>(b.com);
+  r.h = c * r.m;
+  const Mat3<S> C = detail::skew(c);
+  r.I_O = detail::cast3<S>(b.inertia) - detail::mul(C, C) * r.m;
   return r;
 }
 
@@ -183,10 +186,38 @@ template <class S> BodyParams<S> addParams(const BodyParams<S>& a, const BodyPar
   return {a.m + b.m, a.h + b.h, a.I_O + b.I_O};
 }
 
-// The nominal (URDF) bodies of the chain.
+// The nominal (URDF) bodies of the chain: each the sum of its URDF links (ChainJoint::parts),
+// moved to the body's frame in S's arithmetic. For an interval S this encloses the exact sum of
+// the links' doubles, which the uncertainty set's bodies (UncertainModel::bodies, the same sum
+// with some parameters replaced) also enclose: M-bar - M_pi is then that of the parameters'
+// difference, with no rounding of a lumped double body between them. ChainJoint::body, the
+// lumped double, serves only joints without parts (models built by hand).
+// Scalars built on intervals (IDual) get the interval sums as constants: the same enclosures,
+// at a twentieth of the cost.
 template <class S> std::vector<BodyParams<S>> nominalBodies(const RobotModel& m) {
   std::vector<BodyParams<S>> out;
-  for (const ChainJoint& j : m.joints) out.push_back(toParams<S>(j.body));
+  if constexpr (!std::is_same_v<S, double> && !std::is_same_v<S, Interval> && std::is_constructible_v<S, Interval>) {
+    for (const BodyParams<Interval>& b : nominalBodies<Interval>(m)) {
+      BodyParams<S> c;
+      c.m = S(b.m);
+      for (int r = 0; r < 3; ++r) {
+        c.h(r) = S(b.h(r));
+        for (int k = 0; k < 3; ++k) c.I_O(r, k) = S(b.I_O(r, k));
+      }
+      out.push_back(c);
+    }
+    return out;
+  }
+  for (const ChainJoint& j : m.joints) {
+    if (j.parts.empty()) {
+      out.push_back(toParams<S>(j.body));
+      continue;
+    }
+    BodyParams<S> b = transformParams(toParams<S>(j.parts[0].nominal), detail::cast3<S>(j.parts[0].R), detail::cast3<S>(j.parts[0].p));
+    for (size_t k = 1; k < j.parts.size(); ++k)
+      b = addParams(b, transformParams(toParams<S>(j.parts[k].nominal), detail::cast3<S>(j.parts[k].R), detail::cast3<S>(j.parts[k].p)));
+    out.push_back(b);
+  }
   return out;
 }
 
