@@ -1182,12 +1182,17 @@ TEST_CASE("the global lambda_min bound holds at every configuration and is exact
     CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues()(0) == Approx(exact).epsilon(1e-12));
     CHECK(globalLambdaMin(m) <= exact);
     CHECK(globalLambdaMin(m) == Approx(exact).epsilon(1e-9));
-    // a negative mass takes kinetic energy away below what the inertias alone give (lumped with
-    // the massless tool, link 2 becomes -0.1 kg at its joint, 0.5 m from the shoulder: M_11 =
-    // 0.06 - 0.1 * 0.25): the bound needs every body physical and gives none otherwise
-    replace("<mass value=\"0\"/>\n      <inertia ixx=\"0.02\"", "<mass value=\"-0.1\"/>\n      <inertia ixx=\"0.02\"");
-    std::ofstream(path) << urdf;
-    const RobotModel neg = loadUrdfChain(path, "base_link", "tool");
+    // a negative mass takes kinetic energy away below what the inertias alone give: the bound
+    // needs every body physical and gives none otherwise. The URDF loader refuses a negative
+    // mass, so the model is changed by hand: link 2 of -0.1 kg at its centre, 0.2 m out
+    RobotModel neg = m;
+    int changed = 0;
+    for (LinkPart& part : neg.joints[1].parts)
+      if (part.link == "link2") {
+        part.nominal.mass = -0.1;
+        ++changed;
+      }
+    REQUIRE(changed == 1);
     const Eigen::MatrixXd Mn = massMatrix(neg, forwardKinematics<double>(neg, Eigen::Vector2d(0.3, -1.2)));
     CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mn).eigenvalues()(0) < exact);
     CHECK(globalLambdaMin(neg) == 0.0);

@@ -352,6 +352,42 @@ TEST_CASE("URDF errors name the file", "[model][bad]") {
   }
   CHECK_THROWS_AS(loadUrdfChain("data/robots/planar2r.urdf", "tool", "base_link"), InputError);
   CHECK_THROWS_AS(taskRows({"x", "y", "z"}, 2, "p.yaml"), InputError);
+
+  // numbers urdfdom would log and replace by a default (a "nan" mass became 0), or accept (a
+  // negative mass): refused with the line of the element
+  std::string text;
+  {
+    std::ifstream f("data/robots/planar2r.urdf");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    text = ss.str();
+  }
+  const std::string dir = (std::filesystem::temp_directory_path() / "cstab_urdf_bad").string();
+  std::filesystem::create_directories(dir);
+  auto loadWith = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const size_t at = t.find(from);
+    REQUIRE(at != std::string::npos);
+    t.replace(at, from.size(), to);
+    const std::string path = dir + "/bad.urdf";
+    std::ofstream(path) << t;
+    try {
+      loadUrdfChain(path, "base_link", "tool");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (const char* mass : {"nan", "-1.5", "inf", "0x10", "2 3"}) {
+    const std::string e = loadWith("<mass value=\"2.0\"/>", std::string("<mass value=\"") + mass + "\"/>");
+    INFO(mass << ": " << e);
+    CHECK(e.find("bad.urdf:10:") != std::string::npos);
+    CHECK(e.find("link1") != std::string::npos);
+  }
+  CHECK(loadWith("ixx=\"0.0001\"", "ixx=\"nan\"").find("bad.urdf:11:") != std::string::npos);
+  CHECK(loadWith("<origin xyz=\"0.5 0 0\"", "<origin xyz=\"0.5 nan 0\"").find("joint 'elbow'") != std::string::npos);
+  CHECK(loadWith("lower=\"-3.0\"", "lower=\"nan\"").find("bad.urdf:34:") != std::string::npos);
+  CHECK(loadWith("<mass value=\"2.0\"/>", "<mass value=\"2.5\"/>") == "no error");
 }
 
 #include "cstab/model/uncertainty.hpp"

@@ -9,7 +9,10 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <locale>
 #include <set>
 #include <sstream>
 
@@ -106,6 +109,67 @@ void lumpFixed(const urdf::ModelInterface& model, const urdf::LinkConstSharedPtr
   }
 }
 
+// Every link's inertial data must be finite with a mass >= 0, and every joint's pose, axis and
+// limits finite: a negative mass has no centre of mass to lump a body at, and the bounds'
+// physical arguments (kinetic energy >= 0) fail for it. An inertia that is not positive
+// semidefinite is accepted as given (the bounds that need it check it themselves).
+void checkValues(const TiXmlDocument& doc, const std::string& path) {
+  // urdfdom logs an <inertial> number it cannot read (a mass of "nan", say) and goes on with a
+  // default (mass 0) in its place: a different robot. The numbers are read again here.
+  auto numbers = [](const char* text, int count) {  // `count` finite numbers, nothing else
+    if (!text) return false;
+    std::istringstream is(text);
+    is.imbue(std::locale::classic());
+    std::string tok;
+    int k = 0;
+    while (is >> tok) {
+      char* end = nullptr;
+      const double v = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0' || !std::isfinite(v) || tok.find_first_of("xX") != std::string::npos)
+        return false;  // (no hexadecimal: urdfdom would read it otherwise)
+      ++k;
+    }
+    return k == count;
+  };
+  for (const TiXmlElement* e = doc.RootElement()->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+    const char* name = e->Attribute("name");
+    for (const TiXmlElement* in = e->FirstChildElement("inertial"); in; in = in->NextSiblingElement("inertial")) {
+      auto bad = [&](const TiXmlElement* at, const std::string& what) {
+        std::ostringstream os;
+        os << path << ":" << at->Row() << ": link '" << (name ? name : "") << "': " << what;
+        throw InputError(os.str());
+      };
+      const TiXmlElement* mass = in->FirstChildElement("mass");
+      if (!mass || !numbers(mass->Attribute("value"), 1) || std::strtod(mass->Attribute("value"), nullptr) < 0.0)
+        bad(mass ? mass : in, "expected <mass value=\"m\"/>, m a finite number >= 0 (kg)");
+      if (const TiXmlElement* I = in->FirstChildElement("inertia"))
+        for (const char* key : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+          if (I->Attribute(key) && !numbers(I->Attribute(key), 1))
+            bad(I, std::string("expected <inertia ") + key + "=\"...\"> a finite number (kg m^2)");
+      if (const TiXmlElement* o = in->FirstChildElement("origin"))
+        for (const char* key : {"xyz", "rpy"})
+          if (o->Attribute(key) && !numbers(o->Attribute(key), 3))
+            bad(o, std::string("expected <origin ") + key + "=\"a b c\"> with three finite numbers");
+    }
+  }
+  for (const TiXmlElement* e = doc.RootElement()->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const char* name = e->Attribute("name");
+    auto check = [&](const char* child, const char* key, int count, const char* expected) {
+      for (const TiXmlElement* c = e->FirstChildElement(child); c; c = c->NextSiblingElement(child))
+        if (c->Attribute(key) && !numbers(c->Attribute(key), count)) {
+          std::ostringstream os;
+          os << path << ":" << c->Row() << ": joint '" << (name ? name : "") << "': expected " << expected;
+          throw InputError(os.str());
+        }
+    };
+    check("origin", "xyz", 3, "<origin xyz=\"a b c\"> with three finite numbers");
+    check("origin", "rpy", 3, "<origin rpy=\"a b c\"> with three finite numbers");
+    check("axis", "xyz", 3, "<axis xyz=\"a b c\"> with three finite numbers");
+    check("limit", "lower", 1, "<limit lower=\"...\"> a finite number");
+    check("limit", "upper", 1, "<limit upper=\"...\"> a finite number");
+  }
+}
+
 }  // namespace
 
 RobotModel loadUrdfChain(const std::string& path, const std::string& base, const std::string& tip) {
@@ -113,8 +177,8 @@ RobotModel loadUrdfChain(const std::string& path, const std::string& base, const
     std::ifstream f(path);
     if (!f) throw InputError(path + ": cannot open the URDF file; expected a readable URDF (robot.urdf)");
   }
+  TiXmlDocument doc;
   {
-    TiXmlDocument doc;
     if (!doc.LoadFile(path.c_str())) {
       std::ostringstream os;
       os << path << ":" << doc.ErrorRow() << ":" << doc.ErrorCol() << ": not well-formed XML (" << doc.ErrorDesc()
@@ -124,6 +188,7 @@ RobotModel loadUrdfChain(const std::string& path, const std::string& base, const
     if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != "robot")
       throw InputError(path + ": the root element is not <robot>; expected a URDF document");
   }
+  checkValues(doc, path);  // before urdfdom, which reads some bad numbers as defaults
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
   if (!model) throw InputError(path + ": urdfdom could not build a model from this URDF (see its message above)");
   std::ostringstream names;
