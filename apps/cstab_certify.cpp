@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "write the certification report (JSON, DESIGN §6) to this file");
   app.add_option("--rel-tol", rel_tol, "relative gap (upper - lower) / upper to reach (default: the file's certify.rel_tol, else 1e-4)");
   app.add_option("--time-limit", time_limit, "seconds per quantity (default: the file's certify.time_limit, else 60)");
-  app.add_option("--threads", threads, "threads: quantities certified at the same time, the rest as branch-and-bound workers inside each")->capture_default_str();
+  app.add_option("--threads", threads, "branch-and-bound workers; the quantities are certified one after the other, each with all of them")->capture_default_str();
   app.add_option("--only", only, "certify only these quantities (comma-separated keys, e.g. alpha_M,alpha_JI)")->delimiter(',');
   app.add_option("--grid", grid, "instead of certifying, the paper's method: an evenly spaced grid of N points per joint (heuristic)");
   try {

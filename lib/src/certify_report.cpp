@@ -6,14 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 namespace cstab {
 
@@ -48,31 +45,17 @@ CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions
     for (const std::string& o : only) want = want || o == key || (o == "alpha_Kin" && k == QuantityKind::AlphaJ);
     if (want) kinds.push_back(k);
   }
-  std::vector<QuantityResult> res(kinds.size());
-  std::vector<std::exception_ptr> err(kinds.size());
-  std::atomic<size_t> next{0};
-  // quantities run in parallel; threads beyond the number of quantities go to the
-  // branch-and-bound inside each (cstab-certify --only alpha_M uses every core on one quantity)
+  // one quantity at a time, each with every thread: a quantity's time limit then buys it the
+  // whole machine, and the slowest quantity, which sets the run's length, is not left to one
+  // core while the others idle (on the PUMA, alpha_dC shared the two cores with alpha_M1 and
+  // ended at its limit with gap 0.0061; alone on two it certifies)
+  threads = std::max(1, threads);
   CertifyOptions each = opt;
-  each.threads = std::max(1, threads / std::max(1, static_cast<int>(kinds.size())));
-  auto work = [&]() {
-    for (size_t i; (i = next++) < kinds.size();) {
-      try {
-        res[i] = certifyQuantity(s.bounds, kinds[i], each);
-      } catch (...) {
-        err[i] = std::current_exception();
-      }
-    }
-  };
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(kinds.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : err)
-    if (e) std::rethrow_exception(e);
+  each.threads = threads;
+  std::vector<QuantityResult> res;
+  for (QuantityKind k : kinds) res.push_back(certifyQuantity(s.bounds, k, each));
   CertificationReport r;
-  r.threads = threads * each.threads;
+  r.threads = threads;
   for (size_t i = 0; i < kinds.size(); ++i) {
     r.results.push_back(res[i]);
     const bool spring = !s.problem || !s.problem->has_environment || s.problem->environment.model == EnvironmentModel::Spring;

@@ -32,9 +32,8 @@ struct CertificationReport {
   int threads = 1;
 };
 
-// Certifies every quantity, `threads` of them at a time; threads beyond the number of
-// quantities become branch-and-bound workers inside each (CertifyOptions::threads), so that
-// one quantity alone (`only`) uses every core.
+// Certifies every quantity, one after the other, each with `threads` branch-and-bound workers
+// (CertifyOptions::threads) for up to its time limit.
 // `only` (keys of DESIGN §3; empty: all) restricts the quantities; alpha_Kin comes with alpha_J.
 CertificationReport certifyAll(const CertificationSetup& s, const CertifyOptions& opt, int threads,
                                const std::vector<std::string>& only = {});
