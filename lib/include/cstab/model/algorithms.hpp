@@ -206,17 +206,19 @@ template <class S> std::vector<BodyParams<S>> nominalBodies(const RobotModel& m)
       }
       out.push_back(c);
     }
-    return out;
-  }
-  for (const ChainJoint& j : m.joints) {
-    if (j.parts.empty()) {
-      out.push_back(toParams<S>(j.body));
-      continue;
+  } else {
+    auto part = [](const LinkPart& l) {
+      return transformParams(toParams<S>(l.nominal), detail::cast3<S>(l.R), detail::cast3<S>(l.p));
+    };
+    for (const ChainJoint& j : m.joints) {
+      if (j.parts.empty()) {
+        out.push_back(toParams<S>(j.body));
+        continue;
+      }
+      BodyParams<S> b = part(j.parts[0]);
+      for (size_t k = 1; k < j.parts.size(); ++k) b = addParams(b, part(j.parts[k]));
+      out.push_back(b);
     }
-    BodyParams<S> b = transformParams(toParams<S>(j.parts[0].nominal), detail::cast3<S>(j.parts[0].R), detail::cast3<S>(j.parts[0].p));
-    for (size_t k = 1; k < j.parts.size(); ++k)
-      b = addParams(b, transformParams(toParams<S>(j.parts[k].nominal), detail::cast3<S>(j.parts[k].R), detail::cast3<S>(j.parts[k].p)));
-    out.push_back(b);
   }
   return out;
 }
