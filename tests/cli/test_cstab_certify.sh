@@ -30,10 +30,12 @@ sed -e "s|\.\./robots|$ROOT/data/robots|" "$P" > "$TMP/m.yaml"
 check "synth --bounds REPORT (exit 0)" '[ $rc -eq 0 ]'
 "$SYNTH" "$TMP/m.yaml" --json "$TMP/s2.json" > "$TMP/s2.out" 2>/dev/null; rc=$?
 check "synth certifies from the URDF (exit 0)" '[ $rc -eq 0 ] && grep -q "certified from the model" "$TMP/s2.out"'
+# (two certifications: with several workers sharing a heap, each upper end is reproducible only
+# to within its rel_tol, 1e-6 here, and H0_max with it)
 check "both give the same H0_max" "python3 -c '
 import json,sys
 a=json.load(open(\"$TMP/s1.json\")); b=json.load(open(\"$TMP/s2.json\"))
-sys.exit(0 if a[\"H0_max\"] is not None and abs(a[\"H0_max\"]-b[\"H0_max\"]) <= 1e-9*a[\"H0_max\"] else 1)'"
+sys.exit(0 if a[\"H0_max\"] is not None and abs(a[\"H0_max\"]-b[\"H0_max\"]) <= 1e-5*a[\"H0_max\"] else 1)'"
 
 # a singular configuration inside W: unbounded, never a number
 "$CERT" "$ROOT/tests/data/elbow3-singular.yaml" --json "$TMP/u.json" --time-limit 2 > "$TMP/uout" 2>/dev/null; rc=$?
