@@ -7,6 +7,9 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
+#include <algorithm>
+#include <limits>
 
 using cstab::Interval;
 
@@ -48,6 +51,61 @@ TEST_CASE("interval operations enclose the exact result at random points", "[int
     const Interval ax = abs(x);
     REQUIRE(encloses(sqrt(ax), std::sqrt((long double)s.inside(ax))) == true);
   }
+}
+
+// The outward step is std::nextafter towards +inf (and -inf), at every kind of double.
+TEST_CASE("the outward step is the next double, at zeros, subnormals, extremes and infinities", "[interval]") {
+  const double dmin = std::numeric_limits<double>::denorm_min(), big = std::numeric_limits<double>::max();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs{0.0, -0.0, dmin, -dmin, 2.0 * dmin, std::numeric_limits<double>::min(),
+                         -std::numeric_limits<double>::min(), 1.0, -1.0, big, -big, inf, -inf};
+  Sampler s;
+  for (int i = 0; i < 20000; ++i) xs.push_back(i % 2 ? s.value() : std::ldexp(s.value(), -1040));  // some subnormal
+  for (double x : xs) {
+    INFO(x);
+    REQUIRE(cstab::rnd::up(x) == std::nextafter(x, inf));
+    REQUIRE(cstab::rnd::down(x) == std::nextafter(x, -inf));
+  }
+  REQUIRE(std::isnan(cstab::rnd::up(std::numeric_limits<double>::quiet_NaN())));
+}
+
+// The product takes, by the factors' signs, only the endpoint products that can be its ends:
+// it must equal the one-ulp-outward hull of all four (computed here directly) for every sign
+// pattern, zeros and point intervals included, and stay an enclosure with infinite bounds.
+TEST_CASE("the product is the outward hull of the four endpoint products for every sign pattern", "[interval]") {
+  Sampler s;
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> kind(0, 5);
+  auto pick = [&]() {  // both signs, straddling, touching 0 at either end, a point, [0, 0]
+    double a = std::fabs(s.value()), b = std::fabs(s.value());
+    if (a > b) std::swap(a, b);
+    switch (kind(rng)) {
+      case 0: return Interval(a, b);
+      case 1: return Interval(-b, -a);
+      case 2: return Interval(-a, b);
+      case 3: return Interval(0.0, b);
+      case 4: return Interval(-b, 0.0);
+      default: return rng() % 2 ? Interval(-a) : Interval(0.0);
+    }
+  };
+  for (int i = 0; i < 50000; ++i) {
+    const Interval x = pick(), y = pick();
+    const Interval p = x * y;
+    const double q[4] = {x.lo() * y.lo(), x.lo() * y.hi(), x.hi() * y.lo(), x.hi() * y.hi()};
+    const double lo = *std::min_element(q, q + 4), hi = *std::max_element(q, q + 4);
+    INFO(x << " * " << y << " = " << p);
+    const bool exact = (x.lo() == 0.0 && x.hi() == 0.0) || (y.lo() == 0.0 && y.hi() == 0.0) ||
+                       (lo == 0.0 && x.lo() >= 0.0 && y.lo() >= 0.0);
+    REQUIRE(p.lo() == (exact ? 0.0 : cstab::rnd::down(lo)));
+    REQUIRE(p.hi() == ((x.lo() == 0.0 && x.hi() == 0.0) || (y.lo() == 0.0 && y.hi() == 0.0) ? 0.0 : cstab::rnd::up(hi)));
+    const long double A = s.inside(x), B = s.inside(y);
+    REQUIRE(encloses(p, A * B));
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  const Interval w = Interval(-1.0, 2.0) * Interval(0.0, inf);
+  REQUIRE((w.lo() == -inf && w.hi() == inf));
+  const Interval v = Interval(0.0, 1.0) * Interval(-inf, -1.0);
+  REQUIRE((v.lo() == -inf && v.hi() >= 0.0 && v.hi() <= std::numeric_limits<double>::denorm_min()));  // 0 * -inf: no NaN
 }
 
 TEST_CASE("sqrt encloses at the bounds and rejects negative arguments", "[interval]") {

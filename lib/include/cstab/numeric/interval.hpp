@@ -28,10 +28,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // every interval operation). NaN and +inf map to themselves.
 inline double up(double x) {
   if (!(x < kInf)) return x;
-  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  x += 0.0;  // -0 becomes +0 (round to nearest), whose successor is the smallest subnormal
   std::uint64_t u;
   std::memcpy(&u, &x, sizeof u);
-  u = x > 0.0 ? u + 1 : u - 1;
+  u += 1 - ((u >> 63) << 1);  // the magnitude's bit pattern one up for x >= +0, one down for x < 0
   std::memcpy(&x, &u, sizeof u);
   return x;
 }
@@ -101,11 +101,27 @@ __attribute__((always_inline)) inline Interval operator*(const Interval& x, cons
     if (p == 0.0 && (a == 0.0 || c == 0.0)) return Interval::raw(0.0, 0.0);
     return Interval::raw(rnd::down(p), rnd::up(p));
   }
-  if (a == b && a != 0.0 && std::isfinite(c) && std::isfinite(d)) {  // point times interval
-    return a > 0.0 ? Interval::raw(rnd::down(a * c), rnd::up(a * d)) : Interval::raw(rnd::down(a * d), rnd::up(a * c));
-  }
-  if (c == d && c != 0.0 && std::isfinite(a) && std::isfinite(b)) {
-    return c > 0.0 ? Interval::raw(rnd::down(a * c), rnd::up(b * c)) : Interval::raw(rnd::down(b * c), rnd::up(a * c));
+  if (std::fabs(a) < rnd::kInf && std::fabs(b) < rnd::kInf && std::fabs(c) < rnd::kInf && std::fabs(d) < rnd::kInf) {
+    // finite bounds: by the signs, only the products that can be the hull's ends (the same
+    // products and rounding as the four-product form below)
+    double lo, hi;
+    if (a >= 0.0) {
+      lo = (c >= 0.0 ? a : b) * c;
+      hi = (d >= 0.0 ? b : a) * d;
+    } else if (b <= 0.0) {
+      lo = (d >= 0.0 ? a : b) * d;
+      hi = (c >= 0.0 ? b : a) * c;
+    } else if (c >= 0.0) {
+      lo = a * d;
+      hi = b * d;
+    } else if (d <= 0.0) {
+      lo = b * c;
+      hi = a * c;
+    } else {
+      lo = std::min(a * d, b * c);
+      hi = std::max(a * c, b * d);
+    }
+    return Interval::raw((lo == 0.0 && a >= 0.0 && c >= 0.0) ? 0.0 : rnd::down(lo), rnd::up(hi));
   }
   // 0 * anything is exactly 0 (avoids 0 * inf = NaN when a bound overflowed)
   auto m = [](double u, double v) { return (u == 0.0 || v == 0.0) ? 0.0 : u * v; };
