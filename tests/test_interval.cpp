@@ -94,14 +94,28 @@ TEST_CASE("the product is the outward hull of the four endpoint products for eve
     const double q[4] = {x.lo() * y.lo(), x.lo() * y.hi(), x.hi() * y.lo(), x.hi() * y.hi()};
     const double lo = *std::min_element(q, q + 4), hi = *std::max_element(q, q + 4);
     INFO(x << " * " << y << " = " << p);
-    const bool exact = (x.lo() == 0.0 && x.hi() == 0.0) || (y.lo() == 0.0 && y.hi() == 0.0) ||
-                       (lo == 0.0 && x.lo() >= 0.0 && y.lo() >= 0.0);
-    REQUIRE(p.lo() == (exact ? 0.0 : cstab::rnd::down(lo)));
-    REQUIRE(p.hi() == ((x.lo() == 0.0 && x.hi() == 0.0) || (y.lo() == 0.0 && y.hi() == 0.0) ? 0.0 : cstab::rnd::up(hi)));
+    const bool zero_factor = (x.lo() == 0.0 && x.hi() == 0.0) || (y.lo() == 0.0 && y.hi() == 0.0);
+    const bool exact_lo = zero_factor || (lo == 0.0 && x.lo() >= 0.0 && y.lo() >= 0.0);
+    REQUIRE(p.lo() == (exact_lo ? 0.0 : cstab::rnd::down(lo)));
+    REQUIRE(p.hi() == (zero_factor ? 0.0 : cstab::rnd::up(hi)));
     const long double A = s.inside(x), B = s.inside(y);
     REQUIRE(encloses(p, A * B));
   }
   const double inf = std::numeric_limits<double>::infinity();
+  // infinite bounds (an overflowed enclosure): the hull of the four products with 0 * inf = 0
+  const std::vector<Interval> ext{Interval(0.0, inf), Interval(-inf, 0.0), Interval(-inf, inf), Interval(1.0, inf),
+                                  Interval(-inf, -2.0), Interval(0.0, 3.0), Interval(-3.0, 0.0), Interval(-1.0, 2.0),
+                                  Interval(2.0), Interval(-2.0, -1.0)};
+  auto g = [](double u, double v) { return (u == 0.0 || v == 0.0) ? 0.0 : u * v; };
+  for (const Interval& x : ext)
+    for (const Interval& y : ext) {
+      const double q[4] = {g(x.lo(), y.lo()), g(x.lo(), y.hi()), g(x.hi(), y.lo()), g(x.hi(), y.hi())};
+      const double lo = *std::min_element(q, q + 4), hi = *std::max_element(q, q + 4);
+      const Interval p = x * y;
+      INFO(x << " * " << y << " = " << p);
+      REQUIRE(p.lo() == ((lo == 0.0 && x.lo() >= 0.0 && y.lo() >= 0.0) ? 0.0 : cstab::rnd::down(lo)));
+      REQUIRE(p.hi() == cstab::rnd::up(hi));
+    }
   const Interval w = Interval(-1.0, 2.0) * Interval(0.0, inf);
   REQUIRE((w.lo() == -inf && w.hi() == inf));
   const Interval v = Interval(0.0, 1.0) * Interval(-inf, -1.0);

@@ -101,33 +101,28 @@ __attribute__((always_inline)) inline Interval operator*(const Interval& x, cons
     if (p == 0.0 && (a == 0.0 || c == 0.0)) return Interval::raw(0.0, 0.0);
     return Interval::raw(rnd::down(p), rnd::up(p));
   }
-  if (std::fabs(a) < rnd::kInf && std::fabs(b) < rnd::kInf && std::fabs(c) < rnd::kInf && std::fabs(d) < rnd::kInf) {
-    // finite bounds: by the signs, only the products that can be the hull's ends (the same
-    // products and rounding as the four-product form below)
-    double lo, hi;
-    if (a >= 0.0) {
-      lo = (c >= 0.0 ? a : b) * c;
-      hi = (d >= 0.0 ? b : a) * d;
-    } else if (b <= 0.0) {
-      lo = (d >= 0.0 ? a : b) * d;
-      hi = (c >= 0.0 ? b : a) * c;
-    } else if (c >= 0.0) {
-      lo = a * d;
-      hi = b * d;
-    } else if (d <= 0.0) {
-      lo = b * c;
-      hi = a * c;
-    } else {
-      lo = std::min(a * d, b * c);
-      hi = std::max(a * c, b * d);
-    }
-    return Interval::raw((lo == 0.0 && a >= 0.0 && c >= 0.0) ? 0.0 : rnd::down(lo), rnd::up(hi));
-  }
-  // 0 * anything is exactly 0 (avoids 0 * inf = NaN when a bound overflowed)
+  // By the signs, only the endpoint products that can be the hull's ends (four only when both
+  // factors straddle 0). With 0 * anything taken as exactly 0 (no 0 * inf = NaN when a bound
+  // overflowed) the product is monotone in each factor on each sign, so these are the min and
+  // max of all four endpoint products, infinite bounds included.
   auto m = [](double u, double v) { return (u == 0.0 || v == 0.0) ? 0.0 : u * v; };
-  const double p1 = m(a, c), p2 = m(a, d), p3 = m(b, c), p4 = m(b, d);
-  const double lo = std::min(std::min(p1, p2), std::min(p3, p4));
-  const double hi = std::max(std::max(p1, p2), std::max(p3, p4));
+  double lo, hi;
+  if (a >= 0.0) {
+    lo = m(c >= 0.0 ? a : b, c);
+    hi = m(d >= 0.0 ? b : a, d);
+  } else if (b <= 0.0) {
+    lo = m(d >= 0.0 ? a : b, d);
+    hi = m(c >= 0.0 ? b : a, c);
+  } else if (c >= 0.0) {
+    lo = m(a, d);
+    hi = m(b, d);
+  } else if (d <= 0.0) {
+    lo = m(b, c);
+    hi = m(a, c);
+  } else {
+    lo = std::min(a * d, b * c);
+    hi = std::max(a * c, b * d);
+  }
   // an exact zero lower bound is kept when both factors are non-negative
   return Interval::raw((lo == 0.0 && a >= 0.0 && c >= 0.0) ? 0.0 : rnd::down(lo), rnd::up(hi));
 }
