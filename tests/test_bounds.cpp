@@ -509,6 +509,63 @@ TEST_CASE("contracting a box by W's theta_1-invariant constraints keeps every co
   }
 }
 
+TEST_CASE("the tip's affine form over a box holds every tip position of the box", "[bounds][domain]") {
+  // tipAffineForm: x(theta) in x0 + sum_i g_i (theta_i - c_i) + r over the box (contractByInvariantW's
+  // last test of W's boundary). Checked at random points of random boxes against the KDL-checked
+  // forward kinematics; with r halved about its middle some of them must fall outside (so a
+  // remainder half as wide as it should be would be caught), and on boxes up to 0.1 rad the form's
+  // hull is narrower than the interval forward kinematics'.
+  for (const std::string path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
+    const Setup s(path);
+    const VecX<Interval> lim = s.w.limitBox();
+    const int n = static_cast<int>(lim.size());
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    long inside = 0, outside = 0, missed_half_r = 0;
+    double width_affine = 0.0, width_interval = 0.0;
+    for (int t = 0; t < 300; ++t) {
+      const double h = std::pow(10.0, -2.0 + 2.0 * u01(rng));  // half-widths 0.01 to 1
+      VecX<Interval> box(n);
+      for (int i = 0; i < n; ++i) {
+        const double c = lim(i).lo() + lim(i).width() * u01(rng);
+        box(i) = Interval(std::max(lim(i).lo(), c - h), std::min(lim(i).hi(), c + h));
+      }
+      const AffineTip a = tipAffineForm(s.m, box);
+      REQUIRE(a.g.size() == static_cast<size_t>(n));
+      if (h <= 0.1) {
+        const Vec3<Interval> xi = forwardKinematics<Interval>(s.m, box).p_tip;
+        for (int r = 0; r < 3; ++r) {
+          Interval hull = a.x0(r) + a.r(r);
+          for (int i = 0; i < n; ++i) hull += a.g[static_cast<size_t>(i)](r) * (box(i) - Interval(box(i).mid()));
+          width_affine += hull.width();
+          width_interval += xi(r).width();
+        }
+      }
+      for (int j = 0; j < 200; ++j) {
+        Eigen::VectorXd q(n);
+        for (int i = 0; i < n; ++i) q(i) = box(i).lo() + box(i).width() * u01(rng);
+        const Eigen::Vector3d x = forwardKinematics<double>(s.m, q).p_tip;
+        bool in = true, in_half = true;
+        for (int r = 0; r < 3; ++r) {
+          Interval lin = a.x0(r);
+          for (int i = 0; i < n; ++i) lin += a.g[static_cast<size_t>(i)](r) * (Interval(q(i)) - Interval(box(i).mid()));
+          in = in && (lin + a.r(r)).contains(x(r));
+          const Interval half = Interval(a.r(r).mid()) + Interval(-0.5 * a.r(r).rad(), 0.5 * a.r(r).rad());
+          in_half = in_half && (lin + half).contains(x(r));
+        }
+        (in ? inside : outside) += 1;
+        missed_half_r += !in_half;
+      }
+    }
+    INFO(path << ": " << inside << " tip positions inside, " << outside << " outside; " << missed_half_r
+              << " outside with r halved; hull widths " << width_affine << " (affine) and " << width_interval
+              << " (interval)");
+    CHECK(outside == 0);
+    CHECK(missed_half_r > 0);
+    CHECK(width_affine < width_interval);
+  }
+}
+
 // Around alpha_dC's worst case (a corner of W, on the speed sphere, where the enclosure's
 // multiplier bounds work hardest): small boxes hold the witness and random points of the domain
 TEST_CASE("alpha_dC's enclosures hold around its worst case", "[bounds][soundness]") {

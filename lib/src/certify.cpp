@@ -1593,6 +1593,82 @@ template <class S> Vec3<S> tipPositionInwards(const RobotModel& m, const VecX<S>
   return p;
 }
 
+}  // namespace
+
+namespace {
+Vec3<Interval> icross(const Vec3<Interval>& a, const Vec3<Interval>& b) { return detail::cross(a, b); }
+// a x f for a constant a, term by term (exact linear map: the enclosures stay sound)
+AffineTip crossWith(const Vec3<Interval>& a, const AffineTip& f) {
+  AffineTip o;
+  o.x0 = icross(a, f.x0);
+  o.r = icross(a, f.r);
+  o.g.resize(f.g.size());
+  for (size_t i = 0; i < f.g.size(); ++i) o.g[i] = icross(a, f.g[i]);
+  return o;
+}
+// f (s0 + s1 t_k + e), e in E: the product's linear part, the rest in r
+AffineTip timesScalar(const AffineTip& f, const Interval& s0, const Interval& s1, const Interval& E, int k,
+                      const VecX<Interval>& T) {
+  AffineTip o;
+  const size_t n = f.g.size();
+  o.x0 = f.x0 * s0;
+  o.g.resize(n);
+  Vec3<Interval> lin = f.x0;  // x0 + sum g_i T_i (r apart)
+  for (size_t i = 0; i < n; ++i) {
+    o.g[i] = f.g[i] * s0;
+    lin += f.g[i] * T(static_cast<Eigen::Index>(i));
+  }
+  o.g[static_cast<size_t>(k)] += f.x0 * s1;
+  // s1 t_k sum_i g_i t_i (t_k^2 >= 0 taken as such), f.r (s0 + s1 t_k + e), (x0 + sum g_i t_i) e
+  Vec3<Interval> rest = f.r * (s0 + s1 * T(k) + E) + lin * E;
+  for (size_t i = 0; i < n; ++i) {
+    const Interval tt = static_cast<int>(i) == k ? sqr(T(k)) : T(static_cast<Eigen::Index>(i)) * T(k);
+    rest += f.g[i] * (s1 * tt);
+  }
+  o.r = rest;
+  return o;
+}
+void addTo(AffineTip& a, const AffineTip& b) {
+  a.x0 += b.x0;
+  a.r += b.r;
+  for (size_t i = 0; i < a.g.size(); ++i) a.g[i] += b.g[i];
+}
+Vec3<Interval> timesMatrix(const Mat3<Interval>& R, const Vec3<Interval>& v) { return detail::mul(R, v); }
+}  // namespace
+
+AffineTip tipAffineForm(const RobotModel& m, const VecX<Interval>& box) {
+  const int n = m.dof();
+  VecX<Interval> T(n);
+  for (int i = 0; i < n; ++i) T(i) = box(i) - Interval(box(i).mid());
+  AffineTip p;
+  p.x0 = detail::cast3<Interval>(m.p_tip);
+  p.r = Vec3<Interval>::Constant(Interval(0.0));
+  p.g.assign(static_cast<size_t>(n), Vec3<Interval>::Constant(Interval(0.0)));
+  for (int k = n - 1; k >= 0; --k) {
+    const ChainJoint& j = m.joints[static_cast<size_t>(k)];
+    const Vec3<Interval> a = detail::cast3<Interval>(j.axis);
+    const Interval c(box(k).mid());
+    AffineTip v = p;
+    if (j.kind == JointKind::Revolute) {
+      const Interval half_t2 = sqr(T(k)) / Interval(2.0);
+      const Interval E(-half_t2.hi(), half_t2.hi());  // the Taylor remainders' range
+      const Interval sc = sin(c), cc = cos(c);
+      const AffineTip ap = crossWith(a, p);
+      addTo(v, timesScalar(ap, sc, cc, E, k, T));                                  // (a x p) sin q
+      addTo(v, timesScalar(crossWith(a, ap), Interval(1.0) - cc, sc, E, k, T));    // a x (a x p) (1 - cos q)
+    } else {
+      v.x0 += a * c;
+      v.g[static_cast<size_t>(k)] += a;
+    }
+    const Mat3<Interval> R = detail::cast3<Interval>(j.R_origin);
+    p.x0 = timesMatrix(R, v.x0) + detail::cast3<Interval>(j.p_origin);
+    p.r = timesMatrix(R, v.r);
+    for (int i = 0; i < n; ++i) p.g[static_cast<size_t>(i)] = timesMatrix(R, v.g[static_cast<size_t>(i)]);
+  }
+  return p;
+}
+
+namespace {
 // W's theta_1-invariant constraint functions g in [lo, hi] (InvariantConstraints: rho^2 and the
 // height of the tip), from the tip's position over a box (xb, with dual slots) and at its centre
 // (xc)
@@ -1610,6 +1686,84 @@ std::vector<InvariantG> invariantG(const InvariantConstraints& ic, const Vec3<ID
                   ic.rho2_min > 0.0});
   if (ic.height) gs.push_back({xb(ic.z), xc(ic.z), Interval(ic.z_lo, ic.z_hi)});
   return gs;
+}
+}  // namespace
+
+namespace {
+// W's theta_1-invariant constraints on the affine form of the tip (tipAffineForm) over a box,
+// y = y0 + sum_i g_i t_i + r in the constraints' frame, t = theta - c with c the centre `c` of
+// the box the form was built on. Each constraint is a linear form l(t) = l0 + sum_i a_i t_i in
+// [lo, hi] that every configuration of W satisfies: the height, y's row z, in [z_lo, z_hi]; and
+// for rho^2 <= rho2_max, with any direction d of the radial plane, d . y <= ||d|| rho <=
+// ||d|| rho_max (Cauchy-Schwarz), d being the direction of y0's radial part (near the nearest
+// point of a thin box's zonotope). Each such form shrinks the box (`q`, angles) as in
+// contractByInvariantW's mean-value form, here with the thin coefficients a_i: false where no
+// configuration of the box meets one. rho^2 >= rho2_min by the interval hull of the radial pair.
+bool affineContractInvariantW(const InvariantConstraints& ic, const AffineTip& x, const Eigen::VectorXd& c,
+                              VecX<Interval>& q) {
+  const int n = static_cast<int>(x.g.size());
+  Mat3<Interval> Rj = Mat3<Interval>::Constant(Interval(0.0));
+  for (int a = 0; a < 3; ++a) Rj(a, a) = Interval(1.0);
+  if (ic.in_joint_frame) Rj = ic.to_joint;
+  const Vec3<Interval> y0 = toInvariantFrame(ic, x.x0), yr = detail::mul(Rj, x.r);
+  std::vector<Vec3<Interval>> yg(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) yg[static_cast<size_t>(i)] = detail::mul(Rj, x.g[static_cast<size_t>(i)]);
+  auto dot = [](const Vec3<Interval>& d, const Vec3<Interval>& v) { return d(0) * v(0) + d(1) * v(1) + d(2) * v(2); };
+  auto T = [&](int i) { return q(i) - Interval(c(i)); };
+  // d . y in [lo, hi]: false if no t of the box meets it, else each t_s cut to the forms' range
+  auto contract = [&](const Vec3<Interval>& d, const Interval& range) {
+    const Interval l0 = dot(d, y0) + dot(d, yr);
+    std::vector<Interval> a(static_cast<size_t>(n), Interval(0.0));
+    Interval total = l0;
+    for (int i = 0; i < n; ++i)
+      if (q(i).lo() != q(i).hi()) {
+        a[static_cast<size_t>(i)] = dot(d, yg[static_cast<size_t>(i)]);
+        total += a[static_cast<size_t>(i)] * T(i);
+      }
+    if (total.lo() > range.hi() || total.hi() < range.lo()) return false;
+    if (range.lo() <= total.lo() && total.hi() <= range.hi()) return true;  // satisfied over the box
+    for (int s = 0; s < n; ++s) {
+      const Interval as = a[static_cast<size_t>(s)];
+      if (as.contains_zero()) continue;
+      Interval rest = l0;
+      for (int i = 0; i < n; ++i)
+        if (i != s && !isZero(a[static_cast<size_t>(i)])) rest += a[static_cast<size_t>(i)] * T(i);
+      const Interval t = (range - rest) / as;
+      const Interval xs = Interval(c(s)) + t;
+      const double lo = std::max(q(s).lo(), xs.lo()), hi = std::min(q(s).hi(), xs.hi());
+      if (!(lo <= hi)) return false;
+      q(s) = Interval(lo, hi);
+    }
+    return true;
+  };
+  Vec3<Interval> e = Vec3<Interval>::Constant(Interval(0.0));
+  if (ic.height) {
+    e(ic.z) = Interval(1.0);
+    if (!contract(e, Interval(ic.z_lo, ic.z_hi))) return false;
+    e(ic.z) = Interval(0.0);
+  }
+  if (ic.radial) {
+    const double du = y0(ic.u).mid(), dv = y0(ic.v).mid();
+    if (du != 0.0 || dv != 0.0) {
+      Vec3<Interval> d = Vec3<Interval>::Constant(Interval(0.0));
+      d(ic.u) = Interval(du);
+      d(ic.v) = Interval(dv);
+      const Interval dmax = sqrt_nonneg(sqr(d(ic.u)) + sqr(d(ic.v))) * sqrt_nonneg(Interval(ic.rho2_max));
+      if (!contract(d, Interval(-dmax.hi(), dmax.hi()))) return false;
+    }
+    if (ic.rho2_min > 0.0) {
+      e(ic.u) = Interval(1.0);
+      Interval yu = dot(e, y0) + dot(e, yr), yv;
+      for (int i = 0; i < n; ++i)
+        if (q(i).lo() != q(i).hi()) yu += yg[static_cast<size_t>(i)](ic.u) * T(i);
+      e(ic.u) = Interval(0.0);
+      yv = y0(ic.v) + yr(ic.v);
+      for (int i = 0; i < n; ++i)
+        if (q(i).lo() != q(i).hi()) yv += yg[static_cast<size_t>(i)](ic.v) * T(i);
+      if ((sqr(yu) + sqr(yv)).hi() < ic.rho2_min) return false;
+    }
+  }
+  return true;
 }
 }  // namespace
 
@@ -1639,10 +1793,12 @@ bool contractByInvariantW(const BoundsProblem& p, const InvariantConstraints& ic
     qb(th[s]) = IDual::variable(box(th[s]), s, ns);
     qc(th[s]) = Interval(c[s]);
   }
+  bool open = false;  // a constraint not proved satisfied
   for (const InvariantG& g : invariantG(ic, tipPositionInwards<IDual>(p.robot(), qb), tipPositionInwards<Interval>(p.robot(), qc))) {
     if (g.over.v.lo() > g.range.hi() || g.over.v.hi() < g.range.lo()) return false;  // proved outside W
     if (g.range.lo() <= g.over.v.lo() && g.over.v.hi() <= g.range.hi()) continue;     // proved satisfied
     if (unresolved) *unresolved = true;
+    open = true;
     for (int s = 0; s < ns; ++s) {
       const Interval Gs = g.over.deriv(s);
       if (Gs.contains_zero()) continue;
@@ -1655,6 +1811,14 @@ bool contractByInvariantW(const BoundsProblem& p, const InvariantConstraints& ic
       if (!(lo <= hi)) return false;
       box(th[s]) = Interval(lo, hi);
     }
+  }
+  if (open) {  // and the affine form of the tip over the contracted box
+    VecX<Interval> q = box.head(n);
+    q(0) = Interval(0.0);
+    Eigen::VectorXd c(n);
+    for (int i = 0; i < n; ++i) c(i) = q(i).mid();
+    if (!affineContractInvariantW(ic, tipAffineForm(p.robot(), q), c, q)) return false;
+    for (int i = 1; i < n; ++i) box(i) = q(i);
   }
   return true;
 }

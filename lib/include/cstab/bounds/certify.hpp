@@ -189,6 +189,24 @@ std::vector<bool> jointsMovingTip(const RobotModel& m);
 // otherwise. Necessary for every configuration of W.
 InvariantConstraints invariantConstraints(const BoundsProblem& p);
 
+// The tip's position over a box of angles as a first-order affine form (docs/bounds.md, "The
+// tip's affine form"): with c the box's centre and t = theta - c in T = box - c,
+//   x(theta) in x0 + sum_i g_i t_i + r   for every theta of the box,
+// x0 and g_i (thin intervals) the value and the derivatives at c, r an interval vector that
+// encloses the second-order terms. It is built inwards from the tip (the vector rotated joint by
+// joint), with each revolute joint's
+//   sin(c + t) = sin c + t cos c + e,   1 - cos(c + t) = (1 - cos c) + t sin c + e',
+//   |e|, |e'| <= t^2 / 2 (Taylor: |sin''|, |cos''| <= 1),
+// and each product of two affine terms keeping its linear part and enclosing the rest in r. The
+// linear dependence on every angle is carried through the chain symbolically, where the interval
+// and mean-value forms enclose it anew at each joint (the wrapping effect).
+struct AffineTip {
+  Vec3<Interval> x0, r;
+  std::vector<Vec3<Interval>> g;  //!< [angle]
+};
+// The affine form of the tip (base frame) over a box of the chain's angles.
+AffineTip tipAffineForm(const RobotModel& m, const VecX<Interval>& box);
+
 // Shrinks the angles of a box so that it still holds every configuration of the box in W, by
 // W's theta_1-invariant constraints (InvariantConstraints: rho^2 in [rho2_min, rho2_max], the
 // height in [z_lo, z_hi]; necessary for W whether or not the quantity drops theta_1). Each
@@ -197,7 +215,10 @@ InvariantConstraints invariantConstraints(const BoundsProblem& p);
 // gives theta_i - c_i in ([lo, hi] - g(c) - sum_{j != i} G_j (theta_j - c_j)) / G_i wherever
 // 0 is not in G_i (the mean-value form holds on every sub-box, with the same c and G). A box
 // across W's boundary so loses, to second order in its width, the part outside W that its
-// enclosure would otherwise count. Returns false when the box holds no configuration of W.
+// enclosure would otherwise count. Last, where a constraint is not proved satisfied, the same
+// cuts with the tip's affine form (tipAffineForm), whose coefficients are thin: the height, and
+// rho <= rho_max as d . y <= ||d|| rho_max for the direction d of the centre's radial part
+// (Cauchy-Schwarz). Returns false when the box holds no configuration of W.
 // `unresolved` (optional) is set when some constraint is not proved satisfied over the box.
 bool contractByInvariantW(const BoundsProblem& p, const InvariantConstraints& ic, int n, VecX<Interval>& box,
                           bool* unresolved = nullptr);
