@@ -21,7 +21,7 @@ target_compile_options(cstab_core PRIVATE -Wall -Wextra -ffp-contract=off)
 # cstab_model: URDF chains and the generic kinematics/dynamics (urdfdom, TinyXML PRIVATE).
 find_package(urdfdom REQUIRED)
 find_library(CSTAB_TINYXML_LIB tinyxml REQUIRED)
-add_library(cstab_model src/urdf.cpp src/model_problem.cpp src/uncertainty.cpp)
+add_library(cstab_model src/urdf.cpp src/model_problem.cpp src/uncertainty.cpp src/affine_tip.cpp)
 add_library(cstab::model ALIAS cstab_model)
 target_include_directories(cstab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(cstab_model PUBLIC cstab_core PRIVATE ${urdfdom_LIBRARIES} ${CSTAB_TINYXML_LIB})
