@@ -536,7 +536,7 @@ TEST_CASE("the tip's affine form over a box holds every tip position of the box"
         const Vec3<Interval> xi = forwardKinematics<Interval>(s.m, box).p_tip;
         for (int r = 0; r < 3; ++r) {
           Interval hull = a.x0(r) + a.r(r);
-          for (int i = 0; i < n; ++i) hull += a.g[static_cast<size_t>(i)](r) * (box(i) - Interval(box(i).mid()));
+          for (int i = 0; i < n; ++i) hull += a.g[static_cast<size_t>(i)](r) * (box(i) - Interval(a.c(i)));
           width_affine += hull.width();
           width_interval += xi(r).width();
         }
@@ -548,7 +548,7 @@ TEST_CASE("the tip's affine form over a box holds every tip position of the box"
         bool in = true, in_half = true;
         for (int r = 0; r < 3; ++r) {
           Interval lin = a.x0(r);
-          for (int i = 0; i < n; ++i) lin += a.g[static_cast<size_t>(i)](r) * (Interval(q(i)) - Interval(box(i).mid()));
+          for (int i = 0; i < n; ++i) lin += a.g[static_cast<size_t>(i)](r) * (Interval(q(i)) - Interval(a.c(i)));
           in = in && (lin + a.r(r)).contains(x(r));
           const Interval half = Interval(a.r(r).mid()) + Interval(-0.5 * a.r(r).rad(), 0.5 * a.r(r).rad());
           in_half = in_half && (lin + half).contains(x(r));

@@ -45,16 +45,20 @@ Vec3<Interval> timesMatrix(const Mat3<Interval>& R, const Vec3<Interval>& v) { r
 
 AffineTip tipAffineForm(const RobotModel& m, const VecX<Interval>& box) {
   const int n = m.dof();
-  VecX<Interval> T(n);
-  for (int i = 0; i < n; ++i) T(i) = box(i) - Interval(box(i).mid());
   AffineTip p;
+  p.c.resize(n);
+  VecX<Interval> T(n);
+  for (int i = 0; i < n; ++i) {
+    p.c(i) = box(i).mid();
+    T(i) = box(i) - Interval(p.c(i));
+  }
   p.x0 = detail::cast3<Interval>(m.p_tip);
   p.r = Vec3<Interval>::Constant(Interval(0.0));
   p.g.assign(static_cast<size_t>(n), Vec3<Interval>::Constant(Interval(0.0)));
   for (int k = n - 1; k >= 0; --k) {
     const ChainJoint& j = m.joints[static_cast<size_t>(k)];
     const Vec3<Interval> a = detail::cast3<Interval>(j.axis);
-    const Interval c(box(k).mid());
+    const Interval c(p.c(k));
     AffineTip v = p;
     if (j.kind == JointKind::Revolute) {
       const Interval half_t2 = sqr(T(k)) / Interval(2.0);

@@ -1614,58 +1614,77 @@ std::vector<InvariantG> invariantG(const InvariantConstraints& ic, const Vec3<ID
 }  // namespace
 
 namespace {
-// W's theta_1-invariant constraints on the affine form of the tip (tipAffineForm) over a box,
-// y = y0 + sum_i g_i t_i + r in the constraints' frame, t = theta - c with c the centre `c` of
-// the box the form was built on. Each constraint is a linear form l(t) = l0 + sum_i a_i t_i in
-// [lo, hi] that every configuration of W satisfies: the height, y's row z, in [z_lo, z_hi]; and
-// for rho^2 <= rho2_max, with any direction d of the radial plane, d . y <= ||d|| rho <=
-// ||d|| rho_max (Cauchy-Schwarz), d being the direction of y0's radial part (near the nearest
-// point of a thin box's zonotope). Each such form shrinks the box (`q`, angles) as in
-// contractByInvariantW's mean-value form, here with the thin coefficients a_i: false where no
-// configuration of the box meets one. rho^2 >= rho2_min by the interval hull of the radial pair.
-bool affineContractInvariantW(const InvariantConstraints& ic, const AffineTip& x, const Eigen::VectorXd& c,
-                              VecX<Interval>& q) {
-  const int n = static_cast<int>(x.g.size());
-  Mat3<Interval> Rj = Mat3<Interval>::Constant(Interval(0.0));
-  for (int a = 0; a < 3; ++a) Rj(a, a) = Interval(1.0);
-  if (ic.in_joint_frame) Rj = ic.to_joint;
-  const Vec3<Interval> y0 = toInvariantFrame(ic, x.x0), yr = detail::mul(Rj, x.r);
-  std::vector<Vec3<Interval>> yg(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) yg[static_cast<size_t>(i)] = detail::mul(Rj, x.g[static_cast<size_t>(i)]);
-  auto dot = [](const Vec3<Interval>& d, const Vec3<Interval>& v) { return d(0) * v(0) + d(1) * v(1) + d(2) * v(2); };
-  auto T = [&](int i) { return q(i) - Interval(c(i)); };
-  // d . y in [lo, hi]: false if no t of the box meets it, else each t_s cut to the forms' range
-  auto contract = [&](const Vec3<Interval>& d, const Interval& range) {
-    const Interval l0 = dot(d, y0) + dot(d, yr);
-    std::vector<Interval> a(static_cast<size_t>(n), Interval(0.0));
-    Interval total = l0;
-    for (int i = 0; i < n; ++i)
-      if (q(i).lo() != q(i).hi()) {
-        a[static_cast<size_t>(i)] = dot(d, yg[static_cast<size_t>(i)]);
-        total += a[static_cast<size_t>(i)] * T(i);
-      }
-    if (total.lo() > range.hi() || total.hi() < range.lo()) return false;
-    if (range.lo() <= total.lo() && total.hi() <= range.hi()) return true;  // satisfied over the box
-    for (int s = 0; s < n; ++s) {
-      const Interval as = a[static_cast<size_t>(s)];
-      if (as.contains_zero()) continue;
-      Interval rest = l0;
-      for (int i = 0; i < n; ++i)
-        if (i != s && !isZero(a[static_cast<size_t>(i)])) rest += a[static_cast<size_t>(i)] * T(i);
-      const Interval t = (range - rest) / as;
-      const Interval xs = Interval(c(s)) + t;
-      const double lo = std::max(q(s).lo(), xs.lo()), hi = std::min(q(s).hi(), xs.hi());
-      if (!(lo <= hi)) return false;
-      q(s) = Interval(lo, hi);
-    }
-    return true;
-  };
-  Vec3<Interval> e = Vec3<Interval>::Constant(Interval(0.0));
-  if (ic.height) {
-    e(ic.z) = Interval(1.0);
-    if (!contract(e, Interval(ic.z_lo, ic.z_hi))) return false;
-    e(ic.z) = Interval(0.0);
+// Cuts the variables idx[j] of `box` by a linear form l0 + sum_j a_j (box(idx[j]) - c_j) that
+// must lie in `range`: box(idx[s]) - c_s in (range - l0 - sum_{j != s} a_j (box(idx[j]) - c_j)) / a_s
+// wherever 0 is not in a_s, one variable after another. The form (a mean-value or an affine form
+// about c) holds on every sub-box with the same c and a. False where a cut leaves nothing.
+bool cutByLinearForm(const Interval& range, const Interval& l0, const std::vector<Interval>& a, const std::vector<int>& idx,
+                     const std::vector<double>& c, VecX<Interval>& box) {
+  const size_t ns = idx.size();
+  for (size_t s = 0; s < ns; ++s) {
+    if (a[s].contains_zero()) continue;
+    Interval rest = l0;
+    for (size_t r = 0; r < ns; ++r)
+      if (r != s) rest += a[r] * (box(idx[r]) - Interval(c[r]));
+    const Interval x = Interval(c[s]) + (range - rest) / a[s];
+    const double lo = std::max(box(idx[s]).lo(), x.lo()), hi = std::min(box(idx[s]).hi(), x.hi());
+    if (!(lo <= hi)) return false;
+    box(idx[s]) = Interval(lo, hi);
   }
+  return true;
+}
+
+// W's theta_1-invariant constraints on the affine form of the tip (tipAffineForm) over the box
+// `q` of angles it was built on, y = y0 + sum_i g_i t_i + r in the constraints' frame, t = theta -
+// x.c. Each constraint is a linear form d . y in [lo, hi] that every configuration of W
+// satisfies: the height, y's row z, in [z_lo, z_hi]; and for rho^2 <= rho2_max, with any direction
+// d of the radial plane, d . y <= ||d|| rho <= ||d|| rho_max (Cauchy-Schwarz), d being the
+// direction of y0's radial part (near the nearest point of a thin box's zonotope). Each form cuts
+// q (cutByLinearForm, as contractByInvariantW's mean-value form does, here with thin
+// coefficients): false where no configuration of the box meets one. rho^2 >= rho2_min by the
+// interval hull of the radial pair.
+bool affineContractInvariantW(const InvariantConstraints& ic, const AffineTip& x, VecX<Interval>& q) {
+  const Mat3<Interval> Rj = ic.in_joint_frame ? ic.to_joint : detail::cast3<Interval>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
+  const Vec3<Interval> y0 = toInvariantFrame(ic, x.x0), yr = detail::mul(Rj, x.r);
+  std::vector<int> idx;  // the angles of width > 0
+  std::vector<double> c;
+  std::vector<Vec3<Interval>> yg;
+  for (int i = 0; i < static_cast<int>(x.g.size()); ++i)
+    if (q(i).lo() != q(i).hi()) {
+      idx.push_back(i);
+      c.push_back(x.c(i));
+      yg.push_back(detail::mul(Rj, x.g[static_cast<size_t>(i)]));
+    }
+  // f(y) = l0 + sum_j a_j t_j for a linear f (d . y, or one row of y), and its range over q
+  struct Linear {
+    Interval l0, total;
+    std::vector<Interval> a;
+  };
+  auto linear = [&](auto f) {
+    Linear l{f(y0) + f(yr), Interval(0.0), std::vector<Interval>(idx.size())};
+    l.total = l.l0;
+    for (size_t j = 0; j < idx.size(); ++j) {
+      l.a[j] = f(yg[j]);
+      l.total += l.a[j] * (q(idx[j]) - Interval(c[j]));
+    }
+    return l;
+  };
+  auto along = [](const Vec3<Interval>& d) {
+    return [d](const Vec3<Interval>& v) { return d(0) * v(0) + d(1) * v(1) + d(2) * v(2); };
+  };
+  auto row = [](int r) { return [r](const Vec3<Interval>& v) { return v(r); }; };
+  auto contract = [&](const Vec3<Interval>& d, const Interval& range) {
+    const Linear l = linear(along(d));
+    if (l.total.lo() > range.hi() || l.total.hi() < range.lo()) return false;
+    if (range.lo() <= l.total.lo() && l.total.hi() <= range.hi()) return true;  // satisfied over the box
+    return cutByLinearForm(range, l.l0, l.a, idx, c, q);
+  };
+  auto unit = [](int row) {
+    Vec3<Interval> e = Vec3<Interval>::Constant(Interval(0.0));
+    e(row) = Interval(1.0);
+    return e;
+  };
+  if (ic.height && !contract(unit(ic.z), Interval(ic.z_lo, ic.z_hi))) return false;
   if (ic.radial) {
     const double du = y0(ic.u).mid(), dv = y0(ic.v).mid();
     if (du != 0.0 || dv != 0.0) {
@@ -1675,17 +1694,7 @@ bool affineContractInvariantW(const InvariantConstraints& ic, const AffineTip& x
       const Interval dmax = sqrt_nonneg(sqr(d(ic.u)) + sqr(d(ic.v))) * sqrt_nonneg(Interval(ic.rho2_max));
       if (!contract(d, Interval(-dmax.hi(), dmax.hi()))) return false;
     }
-    if (ic.rho2_min > 0.0) {
-      e(ic.u) = Interval(1.0);
-      Interval yu = dot(e, y0) + dot(e, yr), yv;
-      for (int i = 0; i < n; ++i)
-        if (q(i).lo() != q(i).hi()) yu += yg[static_cast<size_t>(i)](ic.u) * T(i);
-      e(ic.u) = Interval(0.0);
-      yv = y0(ic.v) + yr(ic.v);
-      for (int i = 0; i < n; ++i)
-        if (q(i).lo() != q(i).hi()) yv += yg[static_cast<size_t>(i)](ic.v) * T(i);
-      if ((sqr(yu) + sqr(yv)).hi() < ic.rho2_min) return false;
-    }
+    if (ic.rho2_min > 0.0 && (sqr(linear(row(ic.u)).total) + sqr(linear(row(ic.v)).total)).hi() < ic.rho2_min) return false;
   }
   return true;
 }
@@ -1723,25 +1732,14 @@ bool contractByInvariantW(const BoundsProblem& p, const InvariantConstraints& ic
     if (g.range.lo() <= g.over.v.lo() && g.over.v.hi() <= g.range.hi()) continue;     // proved satisfied
     if (unresolved) *unresolved = true;
     open = true;
-    for (int s = 0; s < ns; ++s) {
-      const Interval Gs = g.over.deriv(s);
-      if (Gs.contains_zero()) continue;
-      Interval rest = g.at_c;
-      for (int r = 0; r < ns; ++r)
-        if (r != s) rest += g.over.deriv(r) * (box(th[r]) - Interval(c[r]));
-      const Interval t = (g.range - rest) / Gs;
-      const Interval x = Interval(c[s]) + t;
-      const double lo = std::max(box(th[s]).lo(), x.lo()), hi = std::min(box(th[s]).hi(), x.hi());
-      if (!(lo <= hi)) return false;
-      box(th[s]) = Interval(lo, hi);
-    }
+    std::vector<Interval> G(static_cast<size_t>(ns));
+    for (int s = 0; s < ns; ++s) G[static_cast<size_t>(s)] = g.over.deriv(s);
+    if (!cutByLinearForm(g.range, g.at_c, G, th, c, box)) return false;
   }
   if (open) {  // and the affine form of the tip over the contracted box
     VecX<Interval> q = box.head(n);
     q(0) = Interval(0.0);
-    Eigen::VectorXd c(n);
-    for (int i = 0; i < n; ++i) c(i) = q(i).mid();
-    if (!affineContractInvariantW(ic, tipAffineForm(p.robot(), q), c, q)) return false;
+    if (!affineContractInvariantW(ic, tipAffineForm(p.robot(), q), q)) return false;
     for (int i = 1; i < n; ++i) box(i) = q(i);
   }
   return true;

@@ -5,6 +5,8 @@
 #include "cstab/model/algorithms.hpp"
 #include "cstab/numeric/interval.hpp"
 
+#include <Eigen/Core>
+
 #include <vector>
 
 namespace cstab {
@@ -23,6 +25,7 @@ namespace cstab {
 struct AffineTip {
   Vec3<Interval> x0, r;
   std::vector<Vec3<Interval>> g;  //!< [angle]
+  Eigen::VectorXd c;              //!< the centre the form is taken about (the box's midpoints)
 };
 // The affine form of the tip (base frame) over a box of the chain's angles.
 AffineTip tipAffineForm(const RobotModel& m, const VecX<Interval>& box);
