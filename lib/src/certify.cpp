@@ -5,6 +5,7 @@
 
 #include "cstab/errors.hpp"
 #include "cstab/model/algorithms.hpp"
+#include "cstab/numeric/affine.hpp"
 #include "cstab/numeric/dual.hpp"
 #include "cstab/numeric/linalg_bounds.hpp"
 
@@ -1187,6 +1188,43 @@ struct SplitDual {
   IMatrix value;
   std::vector<IMatrix> D;
 };
+// G(z) over a box in first-order affine form (numeric/affine.hpp): every member lies in
+// Gc + sum_i D_i u_i with u_i in U_i = [-1, 1] for the box's free variables (their dual slots)
+// and U_i = 0 for the fixed ones, the form lambdaMaxSecondOrder takes. alpha_M and alpha_M2 only
+// (the mass matrix, whose operations IAffine has).
+struct AffineMatrix {
+  IMatrix Gc;
+  std::vector<IMatrix> D;
+  VecX<Interval> U;
+};
+AffineMatrix affineMassForm(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box) {
+  const DualSlots S = dualSlots(L, box);
+  if (S.count > kMaxDual || !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM2))
+    throw std::logic_error("affineMassForm: alpha_M or alpha_M2 with at most kMaxDual free variables");
+  const int N = static_cast<int>(box.size());
+  VecX<IAffine> z(N);
+  for (int i = 0; i < N; ++i) z(i) = S.slot[i] < 0 ? IAffine(box(i)) : IAffine::variable(box(i), S.slot[i], S.count);
+  const RobotModel& m = p.robot();
+  VecX<IAffine> q = z.head(L.n);
+  zeroInvariantAngles(L, q);
+  const std::vector<RelFrame<IAffine>> step = jointSteps(m, q, 1);
+  const MatX<IAffine> G = k == QuantityKind::AlphaM
+                              ? massMatrixLocal(m, step, nominalBodies<IAffine>(m))
+                              : MatX<IAffine>(-massMatrixLocal(m, step, L.np ? p.uncertainty->bodies<IAffine>(m, VecX<IAffine>(z.tail(L.np)))
+                                                                          : nominalBodies<IAffine>(m)));
+  const Eigen::Index n = G.rows();
+  AffineMatrix out{IMatrix(n, n), std::vector<IMatrix>(N, IMatrix::Constant(n, n, Interval(0.0))), VecX<Interval>(N)};
+  for (int i = 0; i < N; ++i) out.U(i) = S.slot[i] < 0 ? Interval(0.0) : Interval(-1.0, 1.0);
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (Eigen::Index b = 0; b < n; ++b) {
+      if (!G(a, b).isFinite()) throw std::domain_error("affineMassForm: the form overflowed");
+      out.Gc(a, b) = Interval(G(a, b).c) + G(a, b).remainder();
+      for (int i = 0; i < N; ++i)
+        if (S.slot[i] >= 0) out.D[i](a, b) = Interval(G(a, b).coeff(S.slot[i]));
+    }
+  return out;
+}
+
 SplitDual splitDual(const MatX<IDual>& GD, const DualSlots& S) {
   const int N = static_cast<int>(S.slot.size());
   SplitDual out{IMatrix(GD.rows(), GD.cols()), std::vector<IMatrix>(N, IMatrix(GD.rows(), GD.cols()))};
@@ -2721,6 +2759,55 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       lam = normSquaredSecondOrder(p, k, L, box, split_dim);
     } else if (!second_order) {
       lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box)).max_upper;
+    } else if (k == QuantityKind::AlphaM) {
+      // M in its affine form (affineMassForm): lambda_max of the form's range first, then the
+      // deflation of M(c) + R + sum_i D_i u_i (second order, the slopes at the centre), then the
+      // natural enclosure for the widest boxes, where the form's remainder outgrows it. Against
+      // IDual's mean-value form in the branch below, the same boxes and less cost on the Panda
+      // (docs/bounds.md, "The mass matrix's affine form").
+      const AffineMatrix A = affineMassForm(p, k, L, box);
+      const Eigen::Index n = A.Gc.rows();
+      IMatrix Gbox = A.Gc;
+      for (int i = 0; i < N; ++i)
+        if (!isZero(A.U(i))) Gbox += A.D[i] * A.U(i);
+      lam = symmetricEigenvalueBounds(Gbox).max_upper;
+      if (!(phiUpper(phiOf(k), lam) <= enough)) lam = tighter(lam, lambdaMaxSecondOrder(A.Gc, A.D, A.U));
+      if (split_dim && !(phiUpper(phiOf(k), lam) <= enough)) {
+        // not settled: split along the largest slope at the centre (D_i, the slope times the
+        // half-width), unless the remainder is larger than every slope's part. The slopes miss
+        // the curvature at a maximum, where they vanish (splitting by them alone left plateaus
+        // of boxes on the PUMA): there, where IDual's mean-value form says M smears most (width
+        // times |dM/dz_i| over the box), and its value, the natural enclosure, is one more bound.
+        double smax = -1.0, rmax = 0.0;
+        for (int i = 0; i < N; ++i) {
+          if (isZero(A.U(i))) continue;
+          double g = 0.0;
+          for (Eigen::Index a = 0; a < n; ++a)
+            for (Eigen::Index b = 0; b < n; ++b) g = std::max(g, A.D[i](a, b).mag());
+          if (g > smax) {
+            smax = g;
+            *split_dim = i;
+          }
+        }
+        for (Eigen::Index a = 0; a < n; ++a)
+          for (Eigen::Index b = 0; b < n; ++b) rmax = std::max(rmax, A.Gc(a, b).rad());
+        if (rmax > smax) {
+          const DualSlots slots = dualSlots(L, box);
+          const SplitDual GD = splitDual(gMatrix<IDual>(p, k, L, dualsOver(box, slots)), slots);
+          lam = tighter(lam, symmetricEigenvalueBounds(GD.value).max_upper);
+          double sm = -1.0;
+          for (int i = 0; i < N; ++i) {
+            if (box(i).lo() == box(i).hi()) continue;
+            double g = 0.0;
+            for (Eigen::Index a = 0; a < n; ++a)
+              for (Eigen::Index b = 0; b < n; ++b) g = std::max(g, GD.D[i](a, b).mag());
+            if (g * box(i).width() > sm) {
+              sm = g * box(i).width();
+              *split_dim = i;
+            }
+          }
+        }
+      }
     } else {
       const DualSlots slots = dualSlots(L, box);
       const SplitDual GD = splitDual(gMatrix<IDual>(p, k, L, dualsOver(box, slots)), slots);
