@@ -1188,19 +1188,17 @@ struct SplitDual {
   IMatrix value;
   std::vector<IMatrix> D;
 };
-// G(z) over a box in first-order affine form (numeric/affine.hpp): every member lies in
-// Gc + sum_i D_i u_i with u_i in U_i = [-1, 1] for the box's free variables (their dual slots)
-// and U_i = 0 for the fixed ones, the form lambdaMaxSecondOrder takes. alpha_M and alpha_M2 only
-// (the mass matrix, whose operations IAffine has).
+// alpha_M's G = M-bar over a box in first-order affine form (numeric/affine.hpp): every member
+// lies in Gc + sum_i D_i u_i with u_i in U_i = [-1, 1] for the box's free angles (their dual
+// slots) and U_i = 0 for the fixed ones, the form lambdaMaxSecondOrder takes.
 struct AffineMatrix {
   IMatrix Gc;
   std::vector<IMatrix> D;
   VecX<Interval> U;
 };
-AffineMatrix affineMassForm(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box) {
+AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   const DualSlots S = dualSlots(L, box);
-  if (S.count > kMaxDual || !(k == QuantityKind::AlphaM || k == QuantityKind::AlphaM2))
-    throw std::logic_error("affineMassForm: alpha_M or alpha_M2 with at most kMaxDual free variables");
+  if (S.count > kMaxDual) throw std::logic_error("affineMassForm: more than kMaxDual free variables");
   const int N = static_cast<int>(box.size());
   VecX<IAffine> z(N);
   for (int i = 0; i < N; ++i) z(i) = S.slot[i] < 0 ? IAffine(box(i)) : IAffine::variable(box(i), S.slot[i], S.count);
@@ -1208,10 +1206,7 @@ AffineMatrix affineMassForm(const BoundsProblem& p, QuantityKind k, const Variab
   VecX<IAffine> q = z.head(L.n);
   zeroInvariantAngles(L, q);
   const std::vector<RelFrame<IAffine>> step = jointSteps(m, q, 1);
-  const MatX<IAffine> G = k == QuantityKind::AlphaM
-                              ? massMatrixLocal(m, step, nominalBodies<IAffine>(m))
-                              : MatX<IAffine>(-massMatrixLocal(m, step, L.np ? p.uncertainty->bodies<IAffine>(m, VecX<IAffine>(z.tail(L.np)))
-                                                                          : nominalBodies<IAffine>(m)));
+  const MatX<IAffine> G = massMatrixLocal(m, step, nominalBodies<IAffine>(m));
   const Eigen::Index n = G.rows();
   AffineMatrix out{IMatrix(n, n), std::vector<IMatrix>(N, IMatrix::Constant(n, n, Interval(0.0))), VecX<Interval>(N)};
   for (int i = 0; i < N; ++i) out.U(i) = S.slot[i] < 0 ? Interval(0.0) : Interval(-1.0, 1.0);
@@ -2761,11 +2756,11 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       lam = symmetricEigenvalueBounds(gMatrix<Interval>(p, k, L, box)).max_upper;
     } else if (k == QuantityKind::AlphaM) {
       // M in its affine form (affineMassForm): lambda_max of the form's range first, then the
-      // deflation of M(c) + R + sum_i D_i u_i (second order, the slopes at the centre), then the
-      // natural enclosure for the widest boxes, where the form's remainder outgrows it. Against
-      // IDual's mean-value form in the branch below, the same boxes and less cost on the Panda
-      // (docs/bounds.md, "The mass matrix's affine form").
-      const AffineMatrix A = affineMassForm(p, k, L, box);
+      // deflation of M(c) + R + sum_i D_i u_i (second order, the slopes at the centre). Against
+      // IDual's mean-value form (the branch below, which alpha_M took before), a lower upper end
+      // at equal time on the Panda and fewer boxes on the PUMA (docs/bounds.md, "The mass
+      // matrix's affine form").
+      const AffineMatrix A = affineMassForm(p, L, box);
       const Eigen::Index n = A.Gc.rows();
       IMatrix Gbox = A.Gc;
       for (int i = 0; i < N; ++i)

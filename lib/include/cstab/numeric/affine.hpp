@@ -19,7 +19,6 @@
 //            error); their radii about the midpoints used go to e. Where e alone would be wider
 //            than the natural enclosure of the result (wide boxes), the result is that enclosure
 //            as a constant form;
-//   x / y    for a constant y only (a mass ratio), the same way with the enclosure of 1 / y.
 // The sums of magnitudes are plain floating-point sums of non-negative terms, widened past
 // their own summation error (kSumFactor) and multiplied out with upward rounding. A form with a
 // part that is not finite encloses nothing: isFinite() says so, and callers throw.
@@ -34,7 +33,6 @@
 
 #include <array>
 #include <cmath>
-#include <stdexcept>
 
 namespace cstab {
 
@@ -85,7 +83,6 @@ struct IAffine {
   IAffine& operator+=(const IAffine& y) { return *this = *this + y; }
   IAffine& operator-=(const IAffine& y) { return *this = *this - y; }
   IAffine& operator*=(const IAffine& y) { return *this = *this * y; }
-  IAffine& operator/=(const IAffine& y) { return *this = *this / y; }
 
   friend IAffine operator-(const IAffine& x) {
     IAffine z(-x.c);
@@ -141,12 +138,6 @@ struct IAffine {
     return outer(x, cos(C), -sin(C), cos(R));
   }
   friend IAffine sqr(const IAffine& x) { return x * x; }
-  // by a constant only (a mass ratio); a divisor that varies over the box throws
-  friend IAffine operator/(const IAffine& x, const IAffine& y) {
-    if (y.n != 0 || y.e != 0.0) throw std::domain_error("IAffine: division by a varying divisor");
-    const Interval K = Interval(1.0) / Interval(y.c);  // throws if y.c is 0
-    return scaled(x, K.mid(), K.rad());
-  }
 
  private:
   template <size_t N> static double sumUp(const double (&t)[N]) {
