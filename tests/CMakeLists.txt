@@ -10,6 +10,8 @@ function(cstab_test name)
 endfunction()
 
 cstab_test(test_interval test_interval.cpp)
+cstab_test(test_affine test_affine.cpp)
+target_link_libraries(test_affine PRIVATE gmpxx gmp)  # GMP: exact sums and products
 cstab_test(test_linalg_bounds test_linalg_bounds.cpp)
 cstab_test(test_ahat test_ahat.cpp)
 cstab_test(test_pd_loop test_pd_loop.cpp)
