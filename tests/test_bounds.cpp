@@ -568,21 +568,22 @@ TEST_CASE("the tip's affine form over a box holds every tip position of the box"
 }
 
 TEST_CASE("the mass matrix's affine form over a box holds M at every point of the box", "[bounds][affine]") {
-  // The CRBA over IAffine (numeric/affine.hpp; alpha_M's enclosure runs its body-frame variant
-  // through the same operations): M(theta) in
-  // c + sum_i g_i u_i + [-e, e] entry by entry, theta_i = mid_i + rad_i u_i. Checked at random points
-  // of random boxes against the floating-point CRBA (itself KDL-checked); with e an eighth of itself
-  // some entries must fall outside (the largest share of e used at a sampled point was 0.26-0.57 of
-  // it on these robots, so a remainder too small by a factor 8 would be caught); on boxes up to
-  // 0.1 rad the form's range is narrower than the interval CRBA's.
+  // The CRBA over IAffine (numeric/affine.hpp), twice: the world-frame CRBA of the model, and
+  // the body-frame variant alpha_M's enclosure runs (testing::massMatrixAffine, its own sums and
+  // identities). Each must hold M(theta) in c + sum_i g_i u_i + [-e, e] entry by entry, theta_i =
+  // mid_i + rad_i u_i. Checked at random points of random boxes against the floating-point CRBA
+  // (itself KDL-checked); with e an eighth of itself some entries must fall outside (the largest
+  // share of e used at a sampled point was 0.26-0.57 of it on these robots, so a remainder too
+  // small by a factor 8 would be caught); on boxes up to 0.1 rad the forms' ranges are narrower
+  // than the interval CRBA's.
   for (const std::string path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
     const Setup s(path);
     const VecX<Interval> lim = s.w.limitBox();
     const int n = static_cast<int>(lim.size());
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
-    long inside = 0, outside = 0, missed_eighth_e = 0;
-    double width_affine = 0.0, width_interval = 0.0, max_ratio = 0.0;
+    long points = 0, outside[2] = {0, 0}, missed_eighth_e[2] = {0, 0};
+    double width_affine[2] = {0.0, 0.0}, width_interval = 0.0;
     for (int t = 0; t < 200; ++t) {
       const double h = std::pow(10.0, -3.0 + 3.0 * u01(rng));  // half-widths 0.001 to 1
       VecX<Interval> box(n);
@@ -592,14 +593,16 @@ TEST_CASE("the mass matrix's affine form over a box holds M at every point of th
         box(i) = Interval(std::max(lim(i).lo(), c - h), std::min(lim(i).hi(), c + h));
         qa(i) = IAffine::variable(box(i), i, n);
       }
-      const MatX<IAffine> Ma = massMatrix(s.m, forwardKinematics<IAffine>(s.m, qa));
-      for (Eigen::Index a = 0; a < Ma.rows(); ++a)
-        for (Eigen::Index b = 0; b < Ma.cols(); ++b) REQUIRE(Ma(a, b).isFinite());
+      const MatX<IAffine> forms[2] = {massMatrix(s.m, forwardKinematics<IAffine>(s.m, qa)),
+                                      cstab::testing::massMatrixAffine(s.m, qa)};
+      for (const MatX<IAffine>& Ma : forms)
+        for (Eigen::Index a = 0; a < Ma.rows(); ++a)
+          for (Eigen::Index b = 0; b < Ma.cols(); ++b) REQUIRE(Ma(a, b).isFinite());
       if (h <= 0.1) {
         const MatX<Interval> Mi = massMatrix(s.m, forwardKinematics<Interval>(s.m, box));
-        for (Eigen::Index a = 0; a < Ma.rows(); ++a)
-          for (Eigen::Index b = 0; b < Ma.cols(); ++b) {
-            width_affine += Ma(a, b).range().width();
+        for (Eigen::Index a = 0; a < Mi.rows(); ++a)
+          for (Eigen::Index b = 0; b < Mi.cols(); ++b) {
+            for (int f = 0; f < 2; ++f) width_affine[f] += forms[f](a, b).range().width();
             width_interval += Mi(a, b).width();
           }
       }
@@ -610,30 +613,33 @@ TEST_CASE("the mass matrix's affine form over a box holds M at every point of th
           uu(i) = qa(i).g[static_cast<size_t>(i)] > 0.0 ? (q(i) - qa(i).c) / qa(i).g[static_cast<size_t>(i)] : 0.0;
         }
         const Eigen::MatrixXd M = massMatrix(s.m, forwardKinematics<double>(s.m, q));
-        bool in = true, in_eighth = true;
-        for (Eigen::Index a = 0; a < M.rows(); ++a)
-          for (Eigen::Index b = 0; b < M.cols(); ++b) {
-            const IAffine& f = Ma(a, b);
-            // the linear part at u in long double; 1e-13 of slack for the floating-point CRBA's
-            // own rounding (the remainders checked are 1e-7 and more)
-            long double lin = f.c;
-            for (int i = 0; i < f.n; ++i) lin += static_cast<long double>(f.g[static_cast<size_t>(i)]) * uu(i);
-            const long double d = std::fabs(static_cast<long double>(M(a, b)) - lin);
-            const long double slack = 1e-13L;
-            in = in && d <= f.e + slack;
-            in_eighth = in_eighth && d <= 0.125L * f.e;
-            if (f.e > 0.0) max_ratio = std::max(max_ratio, static_cast<double>(d / f.e));
-          }
-        (in ? inside : outside) += 1;
-        missed_eighth_e += !in_eighth;
+        ++points;
+        for (int k = 0; k < 2; ++k) {
+          bool in = true, in_eighth = true;
+          for (Eigen::Index a = 0; a < M.rows(); ++a)
+            for (Eigen::Index b = 0; b < M.cols(); ++b) {
+              const IAffine& f = forms[k](a, b);
+              // the linear part at u in long double; 1e-13 of slack for the floating-point CRBA's
+              // own rounding (the remainders checked are 1e-7 and more)
+              long double lin = f.c;
+              for (int i = 0; i < f.n; ++i) lin += static_cast<long double>(f.g[static_cast<size_t>(i)]) * uu(i);
+              const long double d = std::fabs(static_cast<long double>(M(a, b)) - lin);
+              in = in && d <= f.e + 1e-13L;
+              in_eighth = in_eighth && d <= 0.125L * f.e;
+            }
+          outside[k] += !in;
+          missed_eighth_e[k] += !in_eighth;
+        }
       }
     }
-    INFO(path << ": " << inside << " points inside, " << outside << " outside; " << missed_eighth_e
-              << " outside with e an eighth of itself; range widths " << width_affine << " (affine) and " << width_interval
-              << " (interval); max ratio " << max_ratio);
-    CHECK(outside == 0);
-    CHECK(missed_eighth_e > 0);
-    CHECK(width_affine < width_interval);
+    for (int k = 0; k < 2; ++k) {
+      INFO(path << (k ? " body-frame" : " world-frame") << " form: " << outside[k] << " of " << points
+                << " points outside; " << missed_eighth_e[k] << " outside with e an eighth of itself; range widths "
+                << width_affine[k] << " (affine) and " << width_interval << " (interval)");
+      CHECK(outside[k] == 0);
+      CHECK(missed_eighth_e[k] > 0);
+      CHECK(width_affine[k] < width_interval);
+    }
   }
 }
 

@@ -25,6 +25,7 @@
 #include "cstab/domain/workspace.hpp"
 #include "cstab/model/affine_tip.hpp"
 #include "cstab/model/uncertainty.hpp"
+#include "cstab/numeric/affine.hpp"
 
 #include <Eigen/Core>
 
@@ -58,6 +59,9 @@ namespace testing {
 // (1 - shrink). A non-zero value breaks the certificate on purpose, so that the test suite can
 // show that it catches a broken enclosure. Never set outside tests.
 void setEnclosureShrink(double shrink);
+// alpha_M's mass matrix in affine form over the angles q (the body-frame CRBA of its enclosure,
+// with the nominal bodies), for the tests that check it against the floating-point CRBA.
+MatX<IAffine> massMatrixAffine(const RobotModel& m, const VecX<IAffine>& q);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
