@@ -575,14 +575,15 @@ TEST_CASE("the mass matrix's affine form over a box holds M at every point of th
   // (itself KDL-checked); with e an eighth of itself some entries must fall outside (the largest
   // share of e used at a sampled point was 0.26-0.57 of it on these robots, so a remainder too
   // small by a factor 8 would be caught); on boxes up to 0.1 rad the forms' ranges are narrower
-  // than the interval CRBA's.
+  // than the interval CRBA's. The body-frame CRBA over interval duals (testing::massMatrixDual)
+  // must hold M in its value.
   for (const std::string path : {"data/problems/elbow3.yaml", "data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
     const Setup s(path);
     const VecX<Interval> lim = s.w.limitBox();
     const int n = static_cast<int>(lim.size());
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
-    long points = 0, outside[2] = {0, 0}, missed_eighth_e[2] = {0, 0};
+    long points = 0, outside[2] = {0, 0}, missed_eighth_e[2] = {0, 0}, dual_outside = 0;
     double width_affine[2] = {0.0, 0.0}, width_interval = 0.0;
     for (int t = 0; t < 200; ++t) {
       const double h = std::pow(10.0, -3.0 + 3.0 * u01(rng));  // half-widths 0.001 to 1
@@ -595,6 +596,9 @@ TEST_CASE("the mass matrix's affine form over a box holds M at every point of th
       }
       const MatX<IAffine> forms[2] = {massMatrix(s.m, forwardKinematics<IAffine>(s.m, qa)),
                                       cstab::testing::massMatrixAffine(s.m, qa)};
+      VecX<IDual> qd(n);
+      for (int i = 0; i < n; ++i) qd(i) = IDual::variable(box(i), i, n);
+      const MatX<IDual> Md = cstab::testing::massMatrixDual(s.m, qd);  // its value: an interval enclosure
       for (const MatX<IAffine>& Ma : forms)
         for (Eigen::Index a = 0; a < Ma.rows(); ++a)
           for (Eigen::Index b = 0; b < Ma.cols(); ++b) REQUIRE(Ma(a, b).isFinite());
@@ -614,6 +618,9 @@ TEST_CASE("the mass matrix's affine form over a box holds M at every point of th
         }
         const Eigen::MatrixXd M = massMatrix(s.m, forwardKinematics<double>(s.m, q));
         ++points;
+        for (Eigen::Index a = 0; a < M.rows(); ++a)
+          for (Eigen::Index b = 0; b < M.cols(); ++b)  // the same slack as below
+            dual_outside += !(Md(a, b).v.lo() - 1e-13 <= M(a, b) && M(a, b) <= Md(a, b).v.hi() + 1e-13);
         for (int k = 0; k < 2; ++k) {
           bool in = true, in_eighth = true;
           for (Eigen::Index a = 0; a < M.rows(); ++a)
@@ -632,6 +639,7 @@ TEST_CASE("the mass matrix's affine form over a box holds M at every point of th
         }
       }
     }
+    CHECK(dual_outside == 0);
     for (int k = 0; k < 2; ++k) {
       INFO(path << (k ? " body-frame" : " world-frame") << " form: " << outside[k] << " of " << points
                 << " points outside; " << missed_eighth_e[k] << " outside with e an eighth of itself; range widths "

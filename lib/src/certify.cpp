@@ -468,9 +468,10 @@ MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector
   return massMatrixLocal(m, jointSteps(m, q, 1), bodies);  // M never needs body 0 in the base
 }
 
-// massMatrixLocal's sums for IAffine (alpha_M's form, affineMassForm), with fewer operations:
-// affine products cost several times interval ones, and this CRBA was most of alpha_M's time on
-// the Panda. The same quantities in the same frames, by identities exact in real arithmetic:
+// massMatrixLocal's sums with fewer operations, for alpha_M's enclosure (its affine form,
+// affineMassForm, and IDual's, where that form's remainder dominates): these two CRBAs were most
+// of alpha_M's time on the Panda. The same quantities in the same frames, by identities exact
+// in real arithmetic:
 // - a body moved by (R, p) (transformParams): with h = R h_0 and [a]x [b]x = b a^T - (a . b) 1,
 //     I_O' = R I_O R^T + m (|p|^2 1 - p p^T) + 2 (p . h) 1 - (h p^T + p h^T),
 //   its symmetric half only, the diagonal without the cancelling squares (a, b, c distinct):
@@ -478,16 +479,16 @@ MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector
 // - the axes of joints i < j in body j's frame from those in body j-1's, one step per column
 //   (z <- R_j^T z, o <- R_j^T (o - p_j)) instead of the product of the steps for every column;
 // - F = I^c_j S_j = [I_O w + h x v; m v - h x w] for S_j = [w; v], without the 6x6 matrix.
-BodyParams<IAffine> movedBody(const BodyParams<IAffine>& b, const Mat3<IAffine>& R, const Vec3<IAffine>& p) {
-  BodyParams<IAffine> r;
+template <class S> BodyParams<S> movedBody(const BodyParams<S>& b, const Mat3<S>& R, const Vec3<S>& p) {
+  BodyParams<S> r;
   r.m = b.m;
-  const Vec3<IAffine> h = detail::mul(R, b.h);
+  const Vec3<S> h = detail::mul(R, b.h);
   r.h = p * b.m + h;
-  const Mat3<IAffine> T = detail::mul(R, b.I_O);
+  const Mat3<S> T = detail::mul(R, b.I_O);
   for (int a = 0; a < 3; ++a) {
     const int u = (a + 1) % 3, v = (a + 2) % 3;
     r.I_O(a, a) = T(a, 0) * R(a, 0) + T(a, 1) * R(a, 1) + T(a, 2) * R(a, 2) + b.m * (sqr(p(u)) + sqr(p(v))) +
-                  IAffine(2.0) * (p(u) * h(u) + p(v) * h(v));
+                  S(2.0) * (p(u) * h(u) + p(v) * h(v));
     for (int c = a + 1; c < 3; ++c) {
       r.I_O(a, c) = T(a, 0) * R(c, 0) + T(a, 1) * R(c, 1) + T(a, 2) * R(c, 2) - b.m * (p(a) * p(c)) - (h(a) * p(c) + p(a) * h(c));
       r.I_O(c, a) = r.I_O(a, c);
@@ -495,32 +496,32 @@ BodyParams<IAffine> movedBody(const BodyParams<IAffine>& b, const Mat3<IAffine>&
   }
   return r;
 }
-Vec3<IAffine> transposeTimes(const Mat3<IAffine>& R, const Vec3<IAffine>& x) {  // R^T x
-  Vec3<IAffine> y;
+template <class S> Vec3<S> transposeTimes(const Mat3<S>& R, const Vec3<S>& x) {  // R^T x
+  Vec3<S> y;
   for (int a = 0; a < 3; ++a) y(a) = R(0, a) * x(0) + R(1, a) * x(1) + R(2, a) * x(2);
   return y;
 }
-MatX<IAffine> massMatrixAffine(const RobotModel& m, const std::vector<RelFrame<IAffine>>& step,
-                               const std::vector<BodyParams<IAffine>>& bodies) {
+template <class S>
+MatX<S> massMatrixLean(const RobotModel& m, const std::vector<RelFrame<S>>& step, const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
-  std::vector<BodyParams<IAffine>> comp(static_cast<size_t>(n));  // bodies j..n-1 in body j's frame
+  std::vector<BodyParams<S>> comp(static_cast<size_t>(n));  // bodies j..n-1 in body j's frame
   comp[n - 1] = bodies[n - 1];
   for (int k = n - 2; k >= 0; --k) comp[k] = addParams(bodies[k], movedBody(comp[k + 1], step[k + 1].R, step[k + 1].p));
-  std::vector<Vec3<IAffine>> z(static_cast<size_t>(n)), o(static_cast<size_t>(n));  // joints i <= j in body j's frame
-  MatX<IAffine> M(n, n);
+  std::vector<Vec3<S>> z(static_cast<size_t>(n)), o(static_cast<size_t>(n));  // joints i <= j in body j's frame
+  MatX<S> M(n, n);
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < j; ++i) {
       z[i] = transposeTimes(step[j].R, z[i]);
-      o[i] = transposeTimes(step[j].R, Vec3<IAffine>(o[i] - step[j].p));
+      o[i] = transposeTimes(step[j].R, Vec3<S>(o[i] - step[j].p));
     }
-    z[j] = detail::cast3<IAffine>(m.joints[j].axis);
-    o[j] = detail::cast3<IAffine>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
-    const Vec6<IAffine> Sj = detail::motionVector(m.joints[j].kind, z[j], o[j]);
-    const Vec3<IAffine> w = Sj.head<3>(), v = Sj.tail<3>();
-    const BodyParams<IAffine>& c = comp[j];
-    Vec6<IAffine> F;
-    F.head<3>() = detail::mul(c.I_O, w) + detail::cross(c.h, v);
-    F.tail<3>() = v * c.m - detail::cross(c.h, w);
+    z[j] = detail::cast3<S>(m.joints[j].axis);
+    o[j] = detail::cast3<S>(Eigen::Vector3d(Eigen::Vector3d::Zero()));
+    const Vec6<S> Sj = detail::motionVector(m.joints[j].kind, z[j], o[j]);
+    const Vec3<S> w = Sj.template head<3>(), v = Sj.template tail<3>();
+    const BodyParams<S>& c = comp[j];
+    Vec6<S> F;
+    F.template head<3>() = detail::mul(c.I_O, w) + detail::cross(c.h, v);
+    F.template tail<3>() = v * c.m - detail::cross(c.h, w);
     M(j, j) = detail::dot6(Sj, F);
     for (int i = j - 1; i >= 0; --i) {
       M(i, j) = detail::dot6(detail::motionVector(m.joints[i].kind, z[i], o[i]), F);
@@ -1260,7 +1261,10 @@ struct AffineMatrix {
 };
 }  // namespace
 MatX<IAffine> testing::massMatrixAffine(const RobotModel& m, const VecX<IAffine>& q) {
-  return cstab::massMatrixAffine(m, jointSteps(m, q, 1), nominalBodies<IAffine>(m));
+  return cstab::massMatrixLean(m, jointSteps(m, q, 1), nominalBodies<IAffine>(m));
+}
+MatX<IDual> testing::massMatrixDual(const RobotModel& m, const VecX<IDual>& q) {
+  return cstab::massMatrixLean(m, jointSteps(m, q, 1), nominalBodies<IDual>(m));
 }
 namespace {
 AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
@@ -1273,7 +1277,7 @@ AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, con
   VecX<IAffine> q = z.head(L.n);
   zeroInvariantAngles(L, q);
   const std::vector<RelFrame<IAffine>> step = jointSteps(m, q, 1);
-  const MatX<IAffine> G = massMatrixAffine(m, step, nominalBodies<IAffine>(m));
+  const MatX<IAffine> G = massMatrixLean(m, step, nominalBodies<IAffine>(m));
   const Eigen::Index n = G.rows();
   AffineMatrix out{IMatrix(n, n), std::vector<IMatrix>(N, IMatrix::Constant(n, n, Interval(0.0))), VecX<Interval>(N)};
   for (int i = 0; i < N; ++i) out.U(i) = S.slot[i] < 0 ? Interval(0.0) : Interval(-1.0, 1.0);
@@ -2855,7 +2859,9 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           for (Eigen::Index b = 0; b < n; ++b) rmax = std::max(rmax, A.Gc(a, b).rad());
         if (rmax > smax) {
           const DualSlots slots = dualSlots(L, box);
-          const SplitDual GD = splitDual(gMatrix<IDual>(p, k, L, dualsOver(box, slots)), slots);
+          VecX<IDual> qd = dualsOver(box, slots).head(L.n);  // G = M-bar, in massMatrixLean's fewer operations
+          zeroInvariantAngles(L, qd);
+          const SplitDual GD = splitDual(massMatrixLean(p.robot(), jointSteps(p.robot(), qd, 1), nominalBodies<IDual>(p.robot())), slots);
           lam = tighter(lam, symmetricEigenvalueBounds(GD.value).max_upper);
           double sm = -1.0;
           for (int i = 0; i < N; ++i) {

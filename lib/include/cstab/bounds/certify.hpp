@@ -62,6 +62,9 @@ void setEnclosureShrink(double shrink);
 // alpha_M's mass matrix in affine form over the angles q (the body-frame CRBA of its enclosure,
 // with the nominal bodies), for the tests that check it against the floating-point CRBA.
 MatX<IAffine> massMatrixAffine(const RobotModel& m, const VecX<IAffine>& q);
+// the same CRBA over interval duals (alpha_M's mean-value form where the affine one's remainder
+// dominates)
+MatX<IDual> massMatrixDual(const RobotModel& m, const VecX<IDual>& q);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
