@@ -122,11 +122,9 @@ struct IAffine {
     // sum_{i != j} |g_x,i| |g_y,j| = sx sy - sum_i |g_x,i g_y,i|, the latter at least sxy (1 - margin) - n 2^-1074
     const double sxy_lo = std::max(0.0, rnd::add_down(rnd::mul_down(sxy, 2.0 - kSumFactor), -(n + 1.0) * kTiny));
     const double off = std::max(0.0, rnd::add_up(rnd::mul_up(sxu, syu), -sxy_lo));
-    const double terms[] = {
-        rnd::mul_up(std::fabs(x.c), y.e), rnd::mul_up(std::fabs(y.c), x.e), rnd::mul_up(0.5 * (dpos - dneg), kSumFactor),
-        off, rnd::mul_up(sxu, y.e), rnd::mul_up(x.e, syu), rnd::mul_up(x.e, y.e),
-        rnd::mul_up(rnd::mul_up(S, kSumFactor), kU), (4.0 * n + 4.0) * kTiny};
-    z.e = sumUp(terms);
+    const double terms[] = {std::fabs(x.c) * y.e, std::fabs(y.c) * x.e, 0.5 * (dpos - dneg), off, sxu * y.e, x.e * syu,
+                            x.e * y.e, S * kU, (4.0 * n + 4.0) * kTiny};
+    z.e = widenedSum(terms);
     return z;
   }
   friend IAffine sin(const IAffine& x) {
@@ -140,10 +138,16 @@ struct IAffine {
   friend IAffine sqr(const IAffine& x) { return x * x; }
 
  private:
-  template <size_t N> static double sumUp(const double (&t)[N]) {
+  // An upper bound on the exact sum of terms t_j >= 0, each a double or a product of two or
+  // three non-negative doubles rounded to nearest (a sum of magnitudes in one case): such a
+  // product is at most fl(.) (1 + u)^2 + 2 2^-1074, and the plain sum of N terms is within
+  // (N - 1) u of its own magnitude, so kSumFactor's margin (1e-12, far above (N + 2) u for N in
+  // the tens) and N 2^-1074 per product cover every rounding error: two directed roundings
+  // instead of two per term (the product rule's tail was a chain of eighteen).
+  template <size_t N> static double widenedSum(const double (&t)[N]) {
     double s = 0.0;
-    for (double v : t) s = rnd::add_up(s, v);
-    return s;
+    for (double v : t) s += v;
+    return rnd::add_up(rnd::mul_up(s, kSumFactor), 2.0 * static_cast<double>(N) * kTiny);
   }
   static IAffine sum(const IAffine& x, const IAffine& y, double sign) {
     IAffine z(x.c + sign * y.c);
@@ -168,9 +172,8 @@ struct IAffine {
     }
     // (k + t)(c + L + r) - k c - k L = k r + t (c + L + r), |t| <= ek
     const double xr = rnd::add_up(rnd::add_up(std::fabs(x.c), rnd::mul_up(G, kSumFactor)), x.e);  // |x| over the cube
-    const double terms[] = {rnd::mul_up(std::fabs(k), x.e), rnd::mul_up(ek, xr), rnd::mul_up(rnd::mul_up(S, kSumFactor), kU),
-                            (x.n + 1.0) * kTiny};
-    z.e = sumUp(terms);
+    const double terms[] = {std::fabs(k) * x.e, ek * xr, S * kU, (x.n + 1.0) * kTiny};
+    z.e = widenedSum(terms);
     return z;
   }
   // f(x) from f(c) in F, f'(c) in D and |f''| <= mag(Range) over x's range (sin and cos, Range
@@ -188,13 +191,8 @@ struct IAffine {
       z.g[j] = x.g[j] * dm;
       S += std::fabs(z.g[j]);
     }
-    const double terms[] = {F.rad(),
-                            rnd::mul_up(D.rad(), G),
-                            rnd::mul_up(D.mag(), x.e),
-                            rnd::mul_up(rnd::mul_up(S, kSumFactor), kU),
-                            x.n * kTiny,
-                            rnd::mul_up(rnd::mul_up(0.5 * d, d), Range.mag())};
-    z.e = sumUp(terms);
+    const double terms[] = {F.rad(), D.rad() * G, D.mag() * x.e, S * kU, x.n * kTiny, 0.5 * d * d * Range.mag()};
+    z.e = widenedSum(terms);
     if (!(rnd::add_up(z.e, z.e) <= Range.width())) return IAffine(Range);
     return z;
   }
