@@ -474,8 +474,8 @@ MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector
 // in real arithmetic:
 // - a body moved by (R, p) (transformParams): with h = R h_0 and [a]x [b]x = b a^T - (a . b) 1,
 //     I_O' = R I_O R^T + m (|p|^2 1 - p p^T) + 2 (p . h) 1 - (h p^T + p h^T),
-//   its symmetric half only, the diagonal without the cancelling squares (a, b, c distinct):
-//     I_O'_aa = (R I_O R^T)_aa + m (p_b^2 + p_c^2) + 2 (p_b h_b + p_c h_c);
+//   its symmetric half only, the diagonal without the cancelling squares (u, v the other axes):
+//     I_O'_aa = (R I_O R^T)_aa + m (p_u^2 + p_v^2) + 2 (p_u h_u + p_v h_v);
 // - the axes of joints i < j in body j's frame from those in body j-1's, one step per column
 //   (z <- R_j^T z, o <- R_j^T (o - p_j)) instead of the product of the steps for every column;
 // - F = I^c_j S_j = [I_O w + h x v; m v - h x w] for S_j = [w; v], without the 6x6 matrix.
