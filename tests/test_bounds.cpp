@@ -1226,6 +1226,20 @@ TEST_CASE("alpha_M2 of the 6-joint arm: the scaled deflation is second order on 
   CHECK(worst <= 1.01);
 }
 
+TEST_CASE("alpha_M2 of the 6-joint arm: the relative bounds on M-bar's affine form stay near the value on wide boxes, and hold",
+          "[bounds][soundness]") {
+  // At the lightest payload (mass 0) M_pi is M-bar, whose affine form (thin slopes at the centre,
+  // one remainder) varies less over a box than IDual's mean-value form (derivatives over the
+  // whole box): on 0.5 rad boxes the relative bounds on the affine form keep lambda_min(M_pi)
+  // near the centre's. Without them (4272855) the largest upper / sampled maximum here was 1.072,
+  // with them 1.006.
+  double worst = 0.0;
+  const int finite = boxesHold("data/problems/puma560.yaml", QuantityKind::AlphaM2, 0.25, 16, 83, 89, 300, 0.0, 0.0, &worst);
+  INFO(finite << " of 16 boxes finite; largest upper / sampled max " << worst);
+  CHECK(finite >= 12);
+  CHECK(worst <= 1.03);
+}
+
 TEST_CASE("alpha_M1 of the 6-joint arm: the centred solve holds and stays near the sampled maximum", "[bounds][soundness]") {
   // X(z) = X(c) + M_pi(z)^-1 K(z) with K = O(width) (m1Centred): the interval solve over the box
   // multiplies only K, so its overestimation is second order in the width. On these 0.025 rad

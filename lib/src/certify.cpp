@@ -2778,6 +2778,16 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
   return kInf;
 }
 
+// M_pi over the box is M-bar's mass matrix (nominalBodies, whose enclosure affineMassForm takes)
+// exactly: no uncertainty set, or the payload its only uncertain body and the box's payload
+// mass exactly 0 (lightestMasses puts alpha_M2 there), where the payload adds m (.) = 0
+bool mpiIsNominal(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  if (!p.uncertain()) return true;
+  if (!p.uncertainty->onlyPayloadInBodies() || !L.np) return false;
+  const Interval mass = box(L.n + L.nv + p.uncertainty->payloadMass());
+  return mass.lo() == 0.0 && mass.hi() == 0.0;
+}
+
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                  bool second_order, int* split_dim, double enough, bool woodbury_mass) {
   if (split_dim) *split_dim = -1;
@@ -2925,6 +2935,22 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
               unscaled = !std::isfinite(scaled);
             } catch (const std::domain_error&) {
             }
+          }
+        }
+        // where M_pi is M-bar over the box (mpiIsNominal), the same two relative bounds on its
+        // affine form (affineMassForm: thin slopes at the centre, one remainder), tighter than
+        // IDual's mean-value form on wide boxes: on the PUMA's boxes 0.6 rad wide in theta_2..5
+        // they kept 0.99 of the centre's lambda_min against IDual's 0.5-0.6 (a throwaway probe)
+        if (k == QuantityKind::AlphaM2 && n > 1 && !(phiUpper(phiOf(k), lam) <= enough) && mpiIsNominal(p, L, box) &&
+            dualSlots(L, box).count <= kMaxDual) {
+          try {
+            const AffineMatrix A = affineMassForm(p, L, box);
+            const double first = -lambdaMinRelative(A.Gc, meanValueForm(A.Gc, A.D, A.U), A.D, A.U);
+            lam = tighter(lam, first);
+            if (!(phiUpper(phiOf(k), lam) <= enough)) {
+              lam = tighter(lam, -lambdaMinRelativeSecondOrder(A.Gc, A.D, A.U));  // (the unscaled deflation's turn stays IDual's)
+            }
+          } catch (const std::domain_error&) {
           }
         }
         if (unscaled && !(phiUpper(phiOf(k), lam) <= enough)) lam = tighter(lam, lambdaMaxSecondOrder(Gc, D, ct.T));
