@@ -1641,7 +1641,8 @@ Eigen::VectorXd vertexOf(Eigen::VectorXd z, const VecX<Interval>& b, const std::
 }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                 bool second_order, int* split_dim, double enough = -kInf, bool woodbury_mass = true);
+                 bool second_order, int* split_dim, double enough = -kInf, bool woodbury_mass = true,
+                 bool affine_m2 = true);
 
 // The branches of the Coulomb law over the box, one sign vector each (alpha_dC with friction):
 // sign(theta_dot_j) is +1, -1 or, at rest, any value of [-1, 1]. The quantity is a norm of a
@@ -2410,13 +2411,14 @@ VecX<Interval> lightestMasses(const BoundsProblem& p, const VariableLayout& L, V
 }
 
 double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                       bool second_order, int* split_dim, double enough);
+                       bool second_order, int* split_dim, double enough, bool affine_m2 = true);
 
 // sup over the box of the quantity, without the test-only shrink: alpha_dC by its inner search,
 // alpha_M2 at the lightest masses, then (upperUnshrunkAt) vertex by vertex of the parameter box
 // where vertexDims allows it (exact: the supremum over those parameters is at a vertex)
 double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                     bool second_order, int* split_dim, double enough = -kInf, Eigen::VectorXd* hint = nullptr) {
+                     bool second_order, int* split_dim, double enough = -kInf, Eigen::VectorXd* hint = nullptr,
+                     bool affine_m2 = true) {
   // alpha_dC's layout always has inner speeds (layoutOf): its speeds, friction and Coulomb
   // branches are searched inside upperDcInner
   if (k == QuantityKind::AlphaDC) return upperDcInner(p, L, box, enough, split_dim, hint);
@@ -2425,19 +2427,19 @@ double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayou
     bool moved = false;  // a hint costs the caller an evaluation: only where it differs from the box
     for (int i = L.n + L.nv; i < L.size(); ++i) moved = moved || !(light(i) == box(i));
     if (hint && moved) *hint = centre(light);  // where the box's worst case may lie: a witness candidate
-    return upperUnshrunkAt(p, k, L, light, second_order, split_dim, enough);
+    return upperUnshrunkAt(p, k, L, light, second_order, split_dim, enough, affine_m2);
   }
   return upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough);
 }
 
 double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                       bool second_order, int* split_dim, double enough) {
+                       bool second_order, int* split_dim, double enough, bool affine_m2) {
   const std::vector<int> V = vertexDims(p, k, L, box);
-  if (V.empty()) return upperCore(p, k, L, box, second_order, split_dim, enough);
+  if (V.empty()) return upperCore(p, k, L, box, second_order, split_dim, enough, true, affine_m2);
   double u = -kInf;
   for (unsigned mask = 0; mask < (1u << V.size()); ++mask) {
     int sd = -1;
-    const double uv = upperCore(p, k, L, vertexOf(box, V, mask), second_order, &sd, enough);
+    const double uv = upperCore(p, k, L, vertexOf(box, V, mask), second_order, &sd, enough, true, affine_m2);
     if (!(uv <= u)) {  // also takes a NaN or +inf
       u = uv;
       if (split_dim) *split_dim = sd;
@@ -2789,7 +2791,7 @@ bool mpiIsNominal(const BoundsProblem& p, const VariableLayout& L, const VecX<In
 }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
-                 bool second_order, int* split_dim, double enough, bool woodbury_mass) {
+                 bool second_order, int* split_dim, double enough, bool woodbury_mass, bool affine_m2) {
   if (split_dim) *split_dim = -1;
   if (k == QuantityKind::AlphaM1 && L.np && woodbury_mass) {
     const PayloadSite& site = L.payload;
@@ -2941,7 +2943,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         // affine form (affineMassForm: thin slopes at the centre, one remainder), tighter than
         // IDual's mean-value form on wide boxes: on the PUMA's boxes 0.6 rad wide in theta_2..5
         // they kept 0.99 of the centre's lambda_min against IDual's 0.5-0.6 (a throwaway probe)
-        if (k == QuantityKind::AlphaM2 && n > 1 && !(phiUpper(phiOf(k), lam) <= enough) && mpiIsNominal(p, L, box) &&
+        if (k == QuantityKind::AlphaM2 && affine_m2 && n > 1 && !(phiUpper(phiOf(k), lam) <= enough) && mpiIsNominal(p, L, box) &&
             dualSlots(L, box).count <= kMaxDual) {
           try {
             const AffineMatrix A = affineMassForm(p, L, box);
@@ -2973,7 +2975,10 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
     // model is affine there
     try {
       int m2_split = -1;  // where the solve above failed, split where lambda_min(M_pi) is smeared most
-      const double m2 = upperUnshrunk(p, QuantityKind::AlphaM2, L, box, second_order, &m2_split);  // M2's layout is M1's
+      // (M2's layout is M1's; without the affine form, whose cost bought alpha_M1 nothing: on the
+      // PUMA, 85 055 boxes and 104.06 in 120 s with it at acab671 against 90 441 and 103.31
+      // without at 4272855, one run each)
+      const double m2 = upperUnshrunk(p, QuantityKind::AlphaM2, L, box, second_order, &m2_split, -kInf, nullptr, false);
       // while lambda_min(M_pi) > 0 is not proved, split where it is smeared most; after that the
       // solve's failure is the widths of theta and pi together: the widest side
       if (split_dim && *split_dim < 0) *split_dim = std::isfinite(m2) ? kSplitWidestAll : m2_split;
