@@ -2429,7 +2429,7 @@ double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayou
     if (hint && moved) *hint = centre(light);  // where the box's worst case may lie: a witness candidate
     return upperUnshrunkAt(p, k, L, light, second_order, split_dim, enough, affine_m2);
   }
-  return upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough);
+  return upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough, affine_m2);
 }
 
 double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
@@ -2942,9 +2942,9 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         // where M_pi is M-bar over the box (mpiIsNominal), the same two relative bounds on its
         // affine form (affineMassForm: thin slopes at the centre, one remainder), tighter than
         // IDual's mean-value form on wide boxes: on the PUMA's boxes 0.6 rad wide in theta_2..5
-        // they kept 0.99 of the centre's lambda_min against IDual's 0.5-0.6 (a throwaway probe)
-        if (k == QuantityKind::AlphaM2 && affine_m2 && n > 1 && !(phiUpper(phiOf(k), lam) <= enough) && mpiIsNominal(p, L, box) &&
-            dualSlots(L, box).count <= kMaxDual) {
+        // they kept lambda_min close to the centre's where IDual's kept about half (a probe)
+        if (k == QuantityKind::AlphaM2 && affine_m2 && n > 1 && !(phiUpper(phiOf(k), lam) <= enough) &&
+            mpiIsNominal(p, L, box) && dualSlots(L, box).count <= kMaxDual) {
           try {
             const AffineMatrix A = affineMassForm(p, L, box);
             const double first = -lambdaMinRelative(A.Gc, meanValueForm(A.Gc, A.D, A.U), A.D, A.U);
