@@ -2920,38 +2920,41 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         const Centred ct = centredOffsets(box);
         const IMatrix Gc = gMatrix<Interval>(p, k, L, ct.C);
         bool unscaled = true;  // the deflation of G itself, last
-        if (k == QuantityKind::AlphaM2 && n > 1) {  // G = -M_pi: first the relative bound, for wide boxes
-          const IMatrix Mc = -Gc;
-          std::vector<IMatrix> DM(D.size());
-          for (size_t i = 0; i < D.size(); ++i) DM[i] = -D[i];
-          try {  // no bound from it (an eigensolver that gives up) leaves the deflation its turn
-            lam = tighter(lam, -lambdaMinRelative(Mc, IMatrix(-Gbox), DM, ct.T));
+        // G = -M_pi, M_pi in Mc + sum_i DM_i T_i (met with Mbox): the relative bounds, for wide
+        // boxes; an eigensolver that gives up in one leaves the next its turn. Returns the scaled
+        // deflation's bound (+inf where it formed none).
+        auto relative = [&](const IMatrix& Mc, const IMatrix& Mbox, const std::vector<IMatrix>& DM, const VecX<Interval>& T) {
+          double scaled = kInf;
+          try {
+            lam = tighter(lam, -lambdaMinRelative(Mc, Mbox, DM, T));
           } catch (const std::domain_error&) {
           }
           if (!(phiUpper(phiOf(k), lam) <= enough)) {
             try {
-              const double scaled = -lambdaMinRelativeSecondOrder(Mc, DM, ct.T);
+              scaled = -lambdaMinRelativeSecondOrder(Mc, DM, T);
               lam = tighter(lam, scaled);
-              // where it forms a bound, the unscaled deflation below settled no box it left on the
-              // PUMA (the same 80 873 boxes to 1e-3) and only cost time: skipped
-              unscaled = !std::isfinite(scaled);
             } catch (const std::domain_error&) {
             }
           }
+          return scaled;
+        };
+        if (k == QuantityKind::AlphaM2 && n > 1) {
+          std::vector<IMatrix> DM(D.size());
+          for (size_t i = 0; i < D.size(); ++i) DM[i] = -D[i];
+          // where the scaled deflation forms a bound, the unscaled one below settled no box it left
+          // on the PUMA (the same 80 873 boxes to 1e-3) and only cost time: skipped
+          unscaled = !std::isfinite(relative(IMatrix(-Gc), IMatrix(-Gbox), DM, ct.T));
         }
-        // where M_pi is M-bar over the box (mpiIsNominal), the same two relative bounds on its
-        // affine form (affineMassForm: thin slopes at the centre, one remainder), tighter than
-        // IDual's mean-value form on wide boxes: on the PUMA's boxes 0.6 rad wide in theta_2..5
-        // they kept lambda_min close to the centre's where IDual's kept about half (a probe)
+        // where M_pi is M-bar over the box (mpiIsNominal), the same two bounds on its affine form
+        // (affineMassForm: thin slopes at the centre, one remainder), tighter than IDual's
+        // mean-value form on wide boxes: on the PUMA's boxes 0.6 rad wide in theta_2..5 they kept
+        // lambda_min close to the centre's where IDual's kept about half (a probe). The unscaled
+        // deflation's turn stays IDual's. (second_order here: at most kMaxDual free variables.)
         if (k == QuantityKind::AlphaM2 && affine_m2 && n > 1 && !(phiUpper(phiOf(k), lam) <= enough) &&
-            mpiIsNominal(p, L, box) && dualSlots(L, box).count <= kMaxDual) {
+            mpiIsNominal(p, L, box)) {
           try {
             const AffineMatrix A = affineMassForm(p, L, box);
-            const double first = -lambdaMinRelative(A.Gc, meanValueForm(A.Gc, A.D, A.U), A.D, A.U);
-            lam = tighter(lam, first);
-            if (!(phiUpper(phiOf(k), lam) <= enough)) {
-              lam = tighter(lam, -lambdaMinRelativeSecondOrder(A.Gc, A.D, A.U));  // (the unscaled deflation's turn stays IDual's)
-            }
+            relative(A.Gc, meanValueForm(A.Gc, A.D, A.U), A.D, A.U);
           } catch (const std::domain_error&) {
           }
         }
