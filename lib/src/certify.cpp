@@ -1246,6 +1246,32 @@ IMatrix meanValueForm(const IMatrix& Ac, const std::vector<IMatrix>& D, const Ve
   return A;
 }
 
+// The side whose slope smears a matrix most: the largest w_i max_ab |D_i(a, b)| s_a s_b over the
+// sides with w_i >= 0 (w_i the side's width, or 1 where D_i is already a slope times the
+// half-width; s a scale per row, 1 by default), the first of equal ones; side -1 where none is.
+struct Smear {
+  int side = -1;
+  double value = -1.0;
+};
+Smear largestSmear(const std::vector<IMatrix>& D, const Eigen::VectorXd& w, const Eigen::VectorXd* s = nullptr) {
+  Smear out;
+  for (size_t i = 0; i < D.size(); ++i) {
+    const Eigen::Index ii = static_cast<Eigen::Index>(i);
+    if (w(ii) < 0.0) continue;
+    double g = 0.0;
+    for (Eigen::Index a = 0; a < D[i].rows(); ++a)
+      for (Eigen::Index b = 0; b < D[i].cols(); ++b) g = std::max(g, s ? D[i](a, b).mag() * (*s)(a) * (*s)(b) : D[i](a, b).mag());
+    if (g * w(ii) > out.value) out = {static_cast<int>(i), g * w(ii)};
+  }
+  return out;
+}
+// largestSmear's weights for slopes over a box: each side's width, -1 for a fixed one.
+Eigen::VectorXd sideWidths(const VecX<Interval>& box) {
+  Eigen::VectorXd w(box.size());
+  for (Eigen::Index i = 0; i < box.size(); ++i) w(i) = box(i).lo() == box(i).hi() ? -1.0 : box(i).width();
+  return w;
+}
+
 // A matrix of interval duals in N variables as its value and its partial derivatives D_i.
 struct SplitDual {
   IMatrix value;
@@ -2856,17 +2882,12 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         // the curvature at a maximum, where they vanish (splitting by them alone left plateaus
         // of boxes on the PUMA): there, where IDual's mean-value form says M smears most (width
         // times |dM/dz_i| over the box), and its value, the natural enclosure, is one more bound.
-        double smax = -1.0, rmax = 0.0;
-        for (int i = 0; i < N; ++i) {
-          if (isZero(A.U(i))) continue;
-          double g = 0.0;
-          for (Eigen::Index a = 0; a < n; ++a)
-            for (Eigen::Index b = 0; b < n; ++b) g = std::max(g, A.D[i](a, b).mag());
-          if (g > smax) {
-            smax = g;
-            *split_dim = i;
-          }
-        }
+        Eigen::VectorXd live(N);  // the slopes carry the half-width already
+        for (int i = 0; i < N; ++i) live(i) = isZero(A.U(i)) ? -1.0 : 1.0;
+        const Smear slope = largestSmear(A.D, live);
+        if (slope.side >= 0) *split_dim = slope.side;
+        const double smax = slope.value;
+        double rmax = 0.0;
         for (Eigen::Index a = 0; a < n; ++a)
           for (Eigen::Index b = 0; b < n; ++b) rmax = std::max(rmax, A.Gc(a, b).rad());
         if (rmax > smax) {
@@ -2875,17 +2896,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           zeroInvariantAngles(L, qd);
           const SplitDual GD = splitDual(massMatrixLean(p.robot(), jointSteps(p.robot(), qd, 1), nominalBodies<IDual>(p.robot())), slots);
           lam = tighter(lam, symmetricEigenvalueBounds(GD.value).max_upper);
-          double sm = -1.0;
-          for (int i = 0; i < N; ++i) {
-            if (box(i).lo() == box(i).hi()) continue;
-            double g = 0.0;
-            for (Eigen::Index a = 0; a < n; ++a)
-              for (Eigen::Index b = 0; b < n; ++b) g = std::max(g, GD.D[i](a, b).mag());
-            if (g * box(i).width() > sm) {
-              sm = g * box(i).width();
-              *split_dim = i;
-            }
-          }
+          const Smear smear = largestSmear(GD.D, sideWidths(box));
+          if (smear.side >= 0) *split_dim = smear.side;
         }
       }
     } else {
@@ -2903,18 +2915,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         Eigen::VectorXd scale = Eigen::VectorXd::Ones(n);
         if (k == QuantityKind::AlphaM2)
           for (Eigen::Index a = 0; a < n; ++a) scale(a) = 1.0 / std::sqrt(std::max(Gbox(a, a).mig(), 1e-300));
-        double smax = -1.0;
-        for (int i = 0; i < N; ++i) {
-          if (box(i).lo() == box(i).hi()) continue;  // a fixed variable
-          double g = 0.0;
-          for (Eigen::Index a = 0; a < n; ++a)
-            for (Eigen::Index b = 0; b < n; ++b) g = std::max(g, D[i](a, b).mag() * scale(a) * scale(b));
-          const double sm = g * box(i).width();
-          if (sm > smax) {
-            smax = sm;
-            *split_dim = i;
-          }
-        }
+        const Smear smear = largestSmear(D, sideWidths(box), &scale);
+        if (smear.side >= 0) *split_dim = smear.side;
       }
       if (!(phiUpper(phiOf(k), lam) <= enough)) {  // else the first-order bound settles the box
         const Centred ct = centredOffsets(box);
