@@ -1359,6 +1359,74 @@ TEST_CASE("the global lambda_min bound holds at every configuration and is exact
   }
 }
 
+TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a planar arm's closed form and the PUMA's value",
+          "[bounds][soundness]") {
+  // theta_dot^T M theta_dot >= sum_b mu_b ||omega_b||^2 = theta_dot^T N(theta) theta_dot with the
+  // chain's own axes, proved at every theta at once (chainLambdaMinFloor). Checked against N and
+  // M at random configurations, N built here from forwardKinematics' axes and mu_b from the
+  // lumped bodies' inertias in floating point (not from the enclosures' central inertias)
+  struct Sampled {
+    double N = std::numeric_limits<double>::infinity(), M = std::numeric_limits<double>::infinity();
+  };
+  auto sampled = [](const RobotModel& m, int count, unsigned seed) {
+    const int n = m.dof();
+    std::vector<double> mu;
+    for (const ChainJoint& j : m.joints) mu.push_back(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(j.body.inertia).eigenvalues()(0));
+    const VecX<Interval> lim = Workspace(m, WorkspaceSpec{}, "limits").limitBox();
+    std::mt19937 rng(seed);
+    Sampled out;
+    for (int t = 0; t < count; ++t) {
+      Eigen::VectorXd q(n);
+      for (int i = 0; i < n; ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
+      const ChainFrames<double> f = forwardKinematics<double>(m, q);
+      Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n);
+      for (int b = 0; b < n; ++b)
+        for (int i = 0; i <= b; ++i)
+          for (int j = 0; j <= b; ++j) N(i, j) += mu[static_cast<size_t>(b)] * f.z[static_cast<size_t>(i)].dot(f.z[static_cast<size_t>(j)]);
+      out.N = std::min(out.N, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(N).eigenvalues()(0));
+      out.M = std::min(out.M, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(massMatrix(m, f)).eigenvalues()(0));
+    }
+    return out;
+  };
+  auto floorOf = [](const Setup& s) {
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM2);
+    REQUIRE(L.rotational_inertias.size() == static_cast<size_t>(s.m.dof()));
+    return chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd);
+  };
+  {  // consecutive axes perpendicular: the floor is the least lambda_min(N), several times the
+     // global bound (all axes parallel), and about half of lambda_min(M)
+    const Setup s("data/problems/panda.yaml");
+    const double f = floorOf(s), g = globalLambdaMin(s.m);
+    const Sampled at = sampled(s.m, 20000, 101);
+    INFO("Panda: floor " << f << ", global " << g << ", sampled lambda_min(N) " << at.N << ", of M " << at.M);
+    CHECK(f <= at.N);
+    CHECK(f <= at.M);
+    CHECK(f >= 0.98 * at.N);
+    CHECK(f >= 3.0 * g);
+  }
+  {  // the PUMA (link 1's singular inertia counts as 0: every inertia is proved >= 0): the floor
+     // is lambda_min(M) itself, the flange's inertia about its axis, where the global bound is 0
+    const Setup s("data/problems/puma560.yaml");
+    const double f = floorOf(s);
+    const Sampled at = sampled(s.m, 4000, 103);
+    INFO("PUMA: floor " << f << ", sampled lambda_min(N) " << at.N << ", of M " << at.M);
+    CHECK(f <= at.N);
+    CHECK(f <= at.M);
+    CHECK(f >= 0.999 * at.M);
+    CHECK(globalLambdaMin(s.m) == 0.0);
+  }
+  {  // parallel axes: N is constant, [[mu_1 + mu_2, mu_2], [mu_2, mu_2]]
+    const Setup s("data/problems/planar2r.yaml");
+    const double mu1 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.m.joints[0].body.inertia).eigenvalues()(0);
+    const double mu2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.m.joints[1].body.inertia).eigenvalues()(0);
+    const double exact = 0.5 * ((mu1 + 2.0 * mu2) - std::sqrt(mu1 * mu1 + 4.0 * mu2 * mu2));
+    const double f = floorOf(s);
+    INFO("planar 2R: floor " << f << ", closed form " << exact << ", relative " << (exact - f) / exact);
+    CHECK(f <= exact);
+    CHECK(f == Approx(exact).epsilon(1e-7));
+  }
+}
+
 TEST_CASE("alpha_M2 and alpha_M1 of the 7-joint arm are finite on boxes of any width, and hold", "[bounds][soundness]") {
   // globalLambdaMin bounds alpha_M2 on every box (the relative bounds need narrow ones on the
   // Panda: none of its 0.4 rad boxes had a finite bound before), and alpha_M1's square-root

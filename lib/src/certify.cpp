@@ -1328,6 +1328,113 @@ SplitDual splitDual(const MatX<IDual>& GD, const DualSlots& S) {
   return out;
 }
 
+// chainLambdaMinFloor's proof at one lam (see the header): P = P_k in body k's frame, the
+// quadratic form that bounds below what bodies k+1..n contribute, given body k's angular velocity.
+// Eliminating joint k's rate t from mu_k ||w + a t||^2 - lam t^2 + (w + a t)^T P (w + a t) needs the
+// pivot d = a^T Q a - lam > 0 (Q = mu_k I + P) and leaves w^T T w, T = Q - Q a a^T Q / d, in body
+// k's frame; in body k-1's it is Ro Rot_a(theta_k) T Rot_a(theta_k)^T Ro^T. Any L = alpha I +
+// (beta - alpha) a a^T with T - L >= 0 commutes with Rot_a, so P_{k-1} = Ro L Ro^T bounds it below
+// at every theta_k; the elimination is monotone in P, so the bound carries down the chain. alpha
+// and beta come from floating point (the largest next pivot, mu_{k-1} + the form along
+// joint k-1's axis, over a scan of the split delta in [A - alpha I, t; t^T, tau - beta] >= 0 with
+// tau - beta = delta, alpha = lambda_min(A - t t^T / delta), in a basis (E, a)); only T - L >= 0
+// is proved, in interval arithmetic, as every pivot is.
+bool chainFloorHolds(const RobotModel& m, const std::vector<double>& mu, double lam) {
+  const int n = m.dof();
+  IMatrix P = IMatrix::Constant(3, 3, Interval(0.0));
+  for (int k = n - 1; k >= 0; --k) {
+    const Eigen::Vector3d& ad = m.joints[static_cast<size_t>(k)].axis;
+    const IMatrix a = toInterval(Eigen::MatrixXd(ad));
+    IMatrix Q = P;
+    for (int i = 0; i < 3; ++i) Q(i, i) += Interval(mu[static_cast<size_t>(k)]);
+    const IMatrix Qa = mul(Q, a);
+    const Interval d = a(0, 0) * Qa(0, 0) + a(1, 0) * Qa(1, 0) + a(2, 0) * Qa(2, 0) - Interval(lam);
+    if (!(d.lo() > 0.0)) return false;
+    if (k == 0) return true;
+    IMatrix T(3, 3);
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) T(j, i) = T(i, j) = Q(i, j) - Qa(i, 0) * Qa(j, 0) / d;
+    const Eigen::Matrix3d Tm = symmetricMidpoint(T);
+    const Eigen::Vector3d e1 = ad.unitOrthogonal(), e2 = ad.cross(e1);
+    Eigen::Matrix<double, 3, 2> E;
+    E << e1, e2;
+    const Eigen::Matrix2d A = E.transpose() * Tm * E;
+    const Eigen::Vector2d t = E.transpose() * Tm * ad;
+    const double tau = ad.dot(Tm * ad);
+    const Eigen::Matrix3d& Ro = m.joints[static_cast<size_t>(k)].R_origin;
+    const double c = (Ro.transpose() * m.joints[static_cast<size_t>(k - 1)].axis).dot(ad), c2 = c * c, s2 = 1.0 - c2;
+    const double scale = std::max(std::fabs(tau), A.norm());
+    if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+    double best = -kInf, alpha = 0.0, beta = 0.0;
+    for (int i = 0; i <= 256; ++i) {  // delta from 1e-12 to 1e4 times the scale
+      const double delta = scale * std::pow(10.0, -12.0 + i / 16.0);
+      const double al = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Eigen::Matrix2d(A - t * t.transpose() / delta)).eigenvalues()(0);
+      const double be = tau - delta;
+      if (al * s2 + be * c2 > best) {
+        best = al * s2 + be * c2;
+        alpha = al;
+        beta = be;
+      }
+    }
+    alpha -= 1e-9 * scale;  // a margin for T - L's proof
+    beta -= 1e-9 * scale;
+    IMatrix L = toInterval(Eigen::MatrixXd(Eigen::Matrix3d::Identity() * alpha));
+    const IMatrix aat = mul(a, IMatrix(a.transpose()));
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) L(i, j) += (Interval(beta) - Interval(alpha)) * aat(i, j);
+    if (!(symmetricEigenvalueBounds(IMatrix(T - L)).min_lower >= 0.0)) return false;
+    const IMatrix RoI = toInterval(Eigen::MatrixXd(Ro));
+    P = mul(mul(RoI, L), IMatrix(RoI.transpose()));
+  }
+  return true;
+}
+}  // namespace
+
+double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias, bool inertias_psd) try {
+  const int n = m.dof();
+  if (n == 0 || static_cast<int>(central_inertias.size()) != n) return 0.0;
+  for (const ChainJoint& j : m.joints) {
+    // a revolute joint about a coordinate axis (+-1 in one entry, exactly: Rot_a a = a, and a a^T
+    // is exact)
+    const Eigen::Vector3d& a = j.axis;
+    const int ones = (std::fabs(a(0)) == 1.0) + (std::fabs(a(1)) == 1.0) + (std::fabs(a(2)) == 1.0);
+    const int zeros = (a(0) == 0.0) + (a(1) == 0.0) + (a(2) == 0.0);
+    if (j.kind != JointKind::Revolute || ones != 1 || zeros != 2) return 0.0;
+  }
+  std::vector<double> mu(static_cast<size_t>(n));
+  for (int b = 0; b < n; ++b) {
+    double lb = symmetricEigenvalueBounds(IMatrix(central_inertias[static_cast<size_t>(b)])).min_lower;
+    if (!(lb >= 0.0)) {
+      // every body's kinetic energy must be >= 0, as in globalLambdaMin: a singular inertia
+      // (the PUMA's link 1) counts as 0 where the caller proved every inertia >= 0
+      if (!inertias_psd || !std::isfinite(lb)) return 0.0;
+      lb = 0.0;
+    }
+    mu[static_cast<size_t>(b)] = lb;
+  }
+  // lambda_min(N) <= N_nn = mu_n: bisection for the largest lam the recursion proves
+  double lo = 0.0, hi = mu[static_cast<size_t>(n - 1)];
+  if (!(hi > 0.0)) return 0.0;
+  auto holds = [&](double lam) {
+    try {
+      return chainFloorHolds(m, mu, lam);
+    } catch (const std::domain_error&) {  // an eigenvalue bound that did not form: not proved
+      return false;
+    }
+  };
+  if (holds(hi)) lo = hi;
+  for (int it = 0; it < 48 && lo < hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (holds(mid) ? lo : hi) = mid;
+  }
+  // the steps' origin rotations are orthogonal only to rounding: a relative margin far above it
+  return rnd::down(lo * (1.0 - 1e-9));
+} catch (const std::domain_error&) {  // an eigenvalue bound that did not form: no floor
+  return 0.0;
+}
+
+namespace {
+
 // det(J) at a point in interval arithmetic (Gaussian elimination, partial pivoting on the
 // midpoints); an interval that contains 0 means "sign unknown".
 Interval detAt(const RobotModel& m, const Eigen::VectorXd& q) {
@@ -3102,7 +3209,12 @@ BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX
 
 QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt) {
   const auto t0 = Clock::now();
-  const VariableLayout L = layoutOf(p, k);
+  VariableLayout L = layoutOf(p, k);
+  if ((k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaM1) && !L.rotational_inertias.empty()) {
+    // the bodies below M_pi are known (layoutOf): the axes' floor, once per run (a branch-and-bound
+    // of its own, too costly for layoutOf's other callers), where it beats globalLambdaMin's
+    L.lambda_min_floor = std::max(L.lambda_min_floor, chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd));
+  }
   QuantityResult res;
   res.key = quantityKey(k);
   if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) {
