@@ -1361,12 +1361,13 @@ TEST_CASE("the global lambda_min bound holds at every configuration and is exact
 
 TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a planar arm's closed form and the PUMA's value",
           "[bounds][soundness]") {
-  // theta_dot^T M theta_dot >= sum_b mu_b ||omega_b||^2 = theta_dot^T N(theta) theta_dot with the
-  // chain's own axes, proved at every theta at once (chainLambdaMinFloor). Checked against N and
-  // M at random configurations, N built here from forwardKinematics' axes and mu_b from the
-  // lumped bodies' inertias in floating point (not from the enclosures' central inertias)
+  // lambda_min(M) >= lambda_min(K) >= lambda_min(N), K the mass matrix of the central inertias
+  // alone and N that of mu_b I (mu_b <= lambda_min of body b's), proved at every theta at once by
+  // chainLambdaMinFloor. Checked against M, K and N at random configurations, K and N built here
+  // from forwardKinematics' axes and orientations and the lumped bodies' inertias in floating
+  // point (not from the enclosures' central inertias)
   struct Sampled {
-    double N = std::numeric_limits<double>::infinity(), M = std::numeric_limits<double>::infinity();
+    double N = std::numeric_limits<double>::infinity(), K = N, M = N;
   };
   auto sampled = [](const RobotModel& m, int count, unsigned seed) {
     const int n = m.dof();
@@ -1375,16 +1376,22 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
     const VecX<Interval> lim = Workspace(m, WorkspaceSpec{}, "limits").limitBox();
     std::mt19937 rng(seed);
     Sampled out;
+    auto lmin = [](const Eigen::MatrixXd& A) { return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues()(0); };
     for (int t = 0; t < count; ++t) {
       Eigen::VectorXd q(n);
       for (int i = 0; i < n; ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
       const ChainFrames<double> f = forwardKinematics<double>(m, q);
-      Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n);
-      for (int b = 0; b < n; ++b)
-        for (int i = 0; i <= b; ++i)
-          for (int j = 0; j <= b; ++j) N(i, j) += mu[static_cast<size_t>(b)] * f.z[static_cast<size_t>(i)].dot(f.z[static_cast<size_t>(j)]);
-      out.N = std::min(out.N, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(N).eigenvalues()(0));
-      out.M = std::min(out.M, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(massMatrix(m, f)).eigenvalues()(0));
+      Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n), K = N;
+      for (int b = 0; b < n; ++b) {
+        Eigen::MatrixXd Jw = Eigen::MatrixXd::Zero(3, n);  // body b's angular-velocity Jacobian
+        for (int i = 0; i <= b; ++i) Jw.col(i) = f.z[static_cast<size_t>(i)];
+        const Eigen::Matrix3d& R = f.R[static_cast<size_t>(b)];
+        K += Jw.transpose() * R * m.joints[static_cast<size_t>(b)].body.inertia * R.transpose() * Jw;
+        N += mu[static_cast<size_t>(b)] * Jw.transpose() * Jw;
+      }
+      out.N = std::min(out.N, lmin(N));
+      out.K = std::min(out.K, lmin(K));
+      out.M = std::min(out.M, lmin(massMatrix(m, f)));
     }
     return out;
   };
@@ -1393,37 +1400,39 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
     REQUIRE(L.rotational_inertias.size() == static_cast<size_t>(s.m.dof()));
     return chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd);
   };
-  {  // consecutive axes perpendicular: the floor is the least lambda_min(N), several times the
-     // global bound (all axes parallel), and about half of lambda_min(M)
+  {  // consecutive axes perpendicular: at least the least lambda_min(N), several times the global
+     // bound (all axes parallel), and about half of lambda_min(M)
     const Setup s("data/problems/panda.yaml");
     const double f = floorOf(s), g = globalLambdaMin(s.m);
     const Sampled at = sampled(s.m, 20000, 101);
-    INFO("Panda: floor " << f << ", global " << g << ", sampled lambda_min(N) " << at.N << ", of M " << at.M);
-    CHECK(f <= at.N);
+    INFO("Panda: floor " << f << ", global " << g << ", sampled lambda_min of N " << at.N << ", K " << at.K << ", M " << at.M);
+    CHECK(f <= at.K);
     CHECK(f <= at.M);
     CHECK(f >= 0.98 * at.N);
     CHECK(f >= 3.0 * g);
   }
-  {  // the PUMA (link 1's singular inertia counts as 0: every inertia is proved >= 0): the floor
-     // is lambda_min(M) itself, the flange's inertia about its axis, where the global bound is 0
+  {  // the PUMA: the floor is lambda_min(M) itself (the flange's inertia about its axis), where
+     // the global bound is 0 (link 1's singular inertia)
     const Setup s("data/problems/puma560.yaml");
     const double f = floorOf(s);
     const Sampled at = sampled(s.m, 4000, 103);
-    INFO("PUMA: floor " << f << ", sampled lambda_min(N) " << at.N << ", of M " << at.M);
-    CHECK(f <= at.N);
+    INFO("PUMA: floor " << f << ", sampled lambda_min of N " << at.N << ", K " << at.K << ", M " << at.M);
+    CHECK(f <= at.K);
     CHECK(f <= at.M);
     CHECK(f >= 0.999 * at.M);
     CHECK(globalLambdaMin(s.m) == 0.0);
   }
-  {  // parallel axes: N is constant, [[mu_1 + mu_2, mu_2], [mu_2, mu_2]]
+  {  // parallel axes: K is constant, [[I_1 + I_2, I_2], [I_2, I_2]] with I_b body b's inertia about
+     // the axis (z)
     const Setup s("data/problems/planar2r.yaml");
-    const double mu1 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.m.joints[0].body.inertia).eigenvalues()(0);
-    const double mu2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.m.joints[1].body.inertia).eigenvalues()(0);
-    const double exact = 0.5 * ((mu1 + 2.0 * mu2) - std::sqrt(mu1 * mu1 + 4.0 * mu2 * mu2));
+    const double I1 = s.m.joints[0].body.inertia(2, 2), I2 = s.m.joints[1].body.inertia(2, 2);
+    const double exact = 0.5 * ((I1 + 2.0 * I2) - std::sqrt(I1 * I1 + 4.0 * I2 * I2));
     const double f = floorOf(s);
-    INFO("planar 2R: floor " << f << ", closed form " << exact << ", relative " << (exact - f) / exact);
+    const Sampled at = sampled(s.m, 1000, 107);
+    INFO("planar 2R: floor " << f << ", closed form " << exact << ", relative " << (exact - f) / exact << ", sampled M " << at.M);
     CHECK(f <= exact);
     CHECK(f == Approx(exact).epsilon(1e-7));
+    CHECK(f <= at.M);
   }
 }
 

@@ -1328,25 +1328,26 @@ SplitDual splitDual(const MatX<IDual>& GD, const DualSlots& S) {
   return out;
 }
 
-// chainLambdaMinFloor's proof at one lam (see the header): P = P_k in body k's frame, the
-// quadratic form that bounds below what bodies k+1..n contribute, given body k's angular velocity.
-// Eliminating joint k's rate t from mu_k ||w + a t||^2 - lam t^2 + (w + a t)^T P (w + a t) needs the
-// pivot d = a^T Q a - lam > 0 (Q = mu_k I + P) and leaves w^T T w, T = Q - Q a a^T Q / d, in body
-// k's frame; in body k-1's it is Ro Rot_a(theta_k) T Rot_a(theta_k)^T Ro^T. Any L = alpha I +
-// (beta - alpha) a a^T with T - L >= 0 commutes with Rot_a, so P_{k-1} = Ro L Ro^T bounds it below
-// at every theta_k; the elimination is monotone in P, so the bound carries down the chain. alpha
-// and beta come from floating point (the largest next pivot, mu_{k-1} + the form along
-// joint k-1's axis, over a scan of the split delta in [A - alpha I, t; t^T, tau - beta] >= 0 with
-// tau - beta = delta, alpha = lambda_min(A - t t^T / delta), in a basis (E, a)); only T - L >= 0
-// is proved, in interval arithmetic, as every pivot is.
-bool chainFloorHolds(const RobotModel& m, const std::vector<double>& mu, double lam) {
+// chainLambdaMinFloor's proof at one lam (see the header), for the quadratic form
+// sum_b w_b^T I_b w_b with w_b = w_{b-1} + a_b t_b body b's angular velocity in its own frame and
+// I_b = inertia[b] (a central inertia, or mu_b I). P = P_k in body k's frame bounds below what
+// bodies k+1..n contribute, given w_k. Eliminating joint k's rate t from (w + a t)^T Q (w + a t) -
+// lam t^2 (Q = I_k + P, w = w_{k-1} in body k's axes) needs the pivot d = a^T Q a - lam > 0 and
+// leaves w^T T w, T = Q - Q a a^T Q / d; in body k-1's frame that is Ro Rot_a(theta_k) T
+// Rot_a(theta_k)^T Ro^T. Any L = alpha I + (beta - alpha) a a^T with T - L >= 0 commutes with Rot_a,
+// so P_{k-1} = Ro L Ro^T bounds it below at every theta_k; the elimination is monotone in P, so the
+// bound carries down the chain, and the last pivot (joint 1, w_0 = 0) > 0 proves the form - lam
+// ||t||^2 >= 0. alpha and beta come from floating point (the largest next pivot along joint k-1's
+// axis, over a scan of the split delta in [A - alpha I, t; t^T, tau - beta] >= 0 with tau - beta =
+// delta, alpha = lambda_min(A - t t^T / delta), in a basis (E, a)); T - L >= 0 is proved in
+// interval arithmetic, as every pivot is.
+bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, double lam) {
   const int n = m.dof();
   IMatrix P = IMatrix::Constant(3, 3, Interval(0.0));
   for (int k = n - 1; k >= 0; --k) {
     const Eigen::Vector3d& ad = m.joints[static_cast<size_t>(k)].axis;
     const IMatrix a = toInterval(Eigen::MatrixXd(ad));
-    IMatrix Q = P;
-    for (int i = 0; i < 3; ++i) Q(i, i) += Interval(mu[static_cast<size_t>(k)]);
+    const IMatrix Q = P + inertia[static_cast<size_t>(k)];
     const IMatrix Qa = mul(Q, a);
     const Interval d = a(0, 0) * Qa(0, 0) + a(1, 0) * Qa(1, 0) + a(2, 0) * Qa(2, 0) - Interval(lam);
     if (!(d.lo() > 0.0)) return false;
@@ -1401,32 +1402,46 @@ double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>
     const int zeros = (a(0) == 0.0) + (a(1) == 0.0) + (a(2) == 0.0);
     if (j.kind != JointKind::Revolute || ones != 1 || zeros != 2) return 0.0;
   }
-  std::vector<double> mu(static_cast<size_t>(n));
+  // the recursion for K (each body's central inertia, in its frame) and for N (mu_b I)
+  std::vector<IMatrix> K(static_cast<size_t>(n)), N(static_cast<size_t>(n));
+  bool with_N = true;
   for (int b = 0; b < n; ++b) {
-    double lb = symmetricEigenvalueBounds(IMatrix(central_inertias[static_cast<size_t>(b)])).min_lower;
+    K[static_cast<size_t>(b)] = IMatrix(central_inertias[static_cast<size_t>(b)]);
+    double lb = -kInf;
+    try {
+      lb = symmetricEigenvalueBounds(K[static_cast<size_t>(b)]).min_lower;
+    } catch (const std::domain_error&) {
+    }
     if (!(lb >= 0.0)) {
-      // every body's kinetic energy must be >= 0, as in globalLambdaMin: a singular inertia
-      // (the PUMA's link 1) counts as 0 where the caller proved every inertia >= 0
-      if (!inertias_psd || !std::isfinite(lb)) return 0.0;
+      // N needs every body's kinetic energy >= 0, as in globalLambdaMin: a singular inertia (the
+      // PUMA's link 1) counts as 0 where the caller proved every inertia >= 0
+      with_N = with_N && inertias_psd && std::isfinite(lb);
       lb = 0.0;
     }
-    mu[static_cast<size_t>(b)] = lb;
+    N[static_cast<size_t>(b)] = toInterval(Eigen::MatrixXd(Eigen::Matrix3d::Identity() * lb));
   }
-  // lambda_min(N) <= N_nn = mu_n: bisection for the largest lam the recursion proves
-  double lo = 0.0, hi = mu[static_cast<size_t>(n - 1)];
-  if (!(hi > 0.0)) return 0.0;
-  auto holds = [&](double lam) {
-    try {
-      return chainFloorHolds(m, mu, lam);
-    } catch (const std::domain_error&) {  // an eigenvalue bound that did not form: not proved
-      return false;
+  // the largest lam that the recursion proves, by bisection below the last diagonal entry (an
+  // upper bound on lambda_min); a bound that does not form is not proved
+  auto largest = [&](const std::vector<IMatrix>& I) {
+    const Eigen::Vector3d& an = m.joints[static_cast<size_t>(n - 1)].axis;
+    const double hi0 = (an.transpose() * symmetricMidpoint(I[static_cast<size_t>(n - 1)]) * an)(0, 0);
+    auto holds = [&](double lam) {
+      try {
+        return chainFloorHolds(m, I, lam);
+      } catch (const std::domain_error&) {
+        return false;
+      }
+    };
+    double lo = 0.0, hi = hi0;
+    if (!(hi > 0.0) || !std::isfinite(hi)) return 0.0;
+    if (holds(hi)) lo = hi;
+    for (int it = 0; it < 48 && lo < hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (holds(mid) ? lo : hi) = mid;
     }
+    return lo;
   };
-  if (holds(hi)) lo = hi;
-  for (int it = 0; it < 48 && lo < hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (holds(mid) ? lo : hi) = mid;
-  }
+  const double lo = std::max(largest(K), with_N ? largest(N) : 0.0);
   // the steps' origin rotations are orthogonal only to rounding: a relative margin far above it
   return rnd::down(lo * (1.0 - 1e-9));
 } catch (const std::domain_error&) {  // an eigenvalue bound that did not form: no floor

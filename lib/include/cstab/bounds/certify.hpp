@@ -162,16 +162,17 @@ double alphaM1WoodburyAt(const BoundsProblem& p, const Eigen::VectorXd& z);
 // body's central inertia positive definite; 0 otherwise): alpha_M2's enclosure on boxes of any
 // width where no payload-free body parameter is uncertain.
 double globalLambdaMin(const RobotModel& m);
-// A lower bound on lambda_min(M-bar(theta)) at every theta, from the chain's own axes: with
-// omega_b = sum_{i <= b} z_i theta_dot_i body b's angular velocity and mu_b <= lambda_min of its
-// central inertia (central_inertias, one per body, enclosed), theta_dot^T M theta_dot >=
-// sum_b mu_b ||omega_b||^2 = theta_dot^T N(theta) theta_dot, and N - lam I >= 0 is proved at every
-// theta at once by eliminating the rates from the tip inwards (each joint's pivot, a 3 x 3 form
-// per body, made invariant under the joint's rotation), for the largest lam a bisection finds.
+// A lower bound on lambda_min(M-bar(theta)) at every theta from the chain's rotational part:
+// M-bar - K >= 0 for K the mass matrix of the bodies' central inertias alone (central_inertias,
+// in the bodies' frames, enclosed; masses >= 0), and K >= N with N that of mu_b I, mu_b <= the
+// smallest principal inertia. K - lam I >= 0 (and N - lam I >= 0) is proved at every theta at
+// once by eliminating the joint rates from the tip inwards, each body's 3 x 3 form bounded below
+// by one invariant under its joint's rotation, for the largest lam a bisection finds.
 // globalLambdaMin takes the worst of all axis sequences (all parallel); this keeps the angles
 // between consecutive axes, which the joints do not change: several times higher on the Panda,
-// whose consecutive axes are perpendicular. 0 where no bound forms (a prismatic joint, an axis
-// other than a coordinate axis, a mu_b < 0, or = 0 unless inertias_psd says every central inertia is >= 0).
+// whose consecutive axes are perpendicular, and lambda_min(M) itself on the PUMA. 0 where no
+// bound forms (a prismatic joint, an axis other than a coordinate axis); N's bound needs every
+// mu_b >= 0, or = 0 where inertias_psd says every central inertia is >= 0.
 double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias,
                            bool inertias_psd);
 // Is z in W x V x Pi (floating-point test, as for witnesses)?
