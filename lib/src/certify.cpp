@@ -3226,8 +3226,9 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
   const auto t0 = Clock::now();
   VariableLayout L = layoutOf(p, k);
   if ((k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaM1) && !L.rotational_inertias.empty()) {
-    // the bodies below M_pi are known (layoutOf): the axes' floor, once per run (a branch-and-bound
-    // of its own, too costly for layoutOf's other callers), where it beats globalLambdaMin's
+    // the bodies below M_pi are known (layoutOf): the chain's floor, once per run (a bisection of
+    // passes along the chain, about 10 ms on the Panda: too costly for layoutOf's per-point
+    // callers), where it beats globalLambdaMin's
     L.lambda_min_floor = std::max(L.lambda_min_floor, chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd));
   }
   QuantityResult res;
