@@ -1421,6 +1421,24 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
     CHECK(f <= at.M);
     CHECK(f >= 0.999 * at.M);
     CHECK(globalLambdaMin(s.m) == 0.0);
+    // without the flange's axis (payloadSchurFactor's): lambda_min of M's Schur complement
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM1);
+    const int e = s.m.dof() - 1;
+    const double fs = chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd, e);
+    const VecX<Interval> lim = Workspace(s.m, WorkspaceSpec{}, "limits").limitBox();
+    std::mt19937 rng(109);
+    double ls = std::numeric_limits<double>::infinity();
+    for (int t = 0; t < 4000; ++t) {
+      Eigen::VectorXd q(s.m.dof());
+      for (int i = 0; i < s.m.dof(); ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
+      const Eigen::MatrixXd M = massMatrix(s.m, forwardKinematics<double>(s.m, q));
+      const Eigen::MatrixXd S = M.topLeftCorner(e, e) - M.topRightCorner(e, 1) * M.bottomLeftCorner(1, e) / M(e, e);
+      ls = std::min(ls, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues()(0));
+    }
+    INFO("PUMA without the flange's axis: floor " << fs << ", sampled lambda_min of the Schur complement " << ls);
+    CHECK(fs <= ls);
+    CHECK(fs >= 0.8 * ls);
+    CHECK(fs >= 10.0 * f);
   }
   {  // parallel axes: K is constant, [[I_1 + I_2, I_2], [I_2, I_2]] with I_b body b's inertia about
      // the axis (z)

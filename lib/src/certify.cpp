@@ -1340,8 +1340,9 @@ SplitDual splitDual(const MatX<IDual>& GD, const DualSlots& S) {
 // ||t||^2 >= 0. alpha and beta come from floating point (the largest next pivot along joint k-1's
 // axis, over a scan of the split delta in [A - alpha I, t; t^T, tau - beta] >= 0 with tau - beta =
 // delta, alpha = lambda_min(A - t t^T / delta), in a basis (E, a)); T - L >= 0 is proved in
-// interval arithmetic, as every pivot is.
-bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, double lam) {
+// interval arithmetic, as every pivot is. Joint free_axis's rate carries no - lam t^2: the form
+// then proves K - lam diag(1, .., 0, .., 1) >= 0, the Schur complement without that axis >= lam I.
+bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, double lam, int free_axis = -1) {
   const int n = m.dof();
   IMatrix P = IMatrix::Constant(3, 3, Interval(0.0));
   for (int k = n - 1; k >= 0; --k) {
@@ -1349,7 +1350,7 @@ bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, d
     const IMatrix a = toInterval(Eigen::MatrixXd(ad));
     const IMatrix Q = P + inertia[static_cast<size_t>(k)];
     const IMatrix Qa = mul(Q, a);
-    const Interval d = a(0, 0) * Qa(0, 0) + a(1, 0) * Qa(1, 0) + a(2, 0) * Qa(2, 0) - Interval(lam);
+    const Interval d = a(0, 0) * Qa(0, 0) + a(1, 0) * Qa(1, 0) + a(2, 0) * Qa(2, 0) - Interval(k == free_axis ? 0.0 : lam);
     if (!(d.lo() > 0.0)) return false;
     if (k == 0) return true;
     IMatrix T(3, 3);
@@ -1391,9 +1392,10 @@ bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, d
 }
 }  // namespace
 
-double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias, bool inertias_psd) try {
+double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias, bool inertias_psd,
+                           int free_axis) try {
   const int n = m.dof();
-  if (n == 0 || static_cast<int>(central_inertias.size()) != n) return 0.0;
+  if (n == 0 || static_cast<int>(central_inertias.size()) != n || free_axis >= n || (free_axis >= 0 && n < 2)) return 0.0;
   for (const ChainJoint& j : m.joints) {
     // a revolute joint about a coordinate axis (+-1 in one entry, exactly: Rot_a a = a, and a a^T
     // is exact)
@@ -1424,10 +1426,14 @@ double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>
   // upper bound on lambda_min); a bound that does not form is not proved
   auto largest = [&](const std::vector<IMatrix>& I) {
     const Eigen::Vector3d& an = m.joints[static_cast<size_t>(n - 1)].axis;
-    const double hi0 = (an.transpose() * symmetricMidpoint(I[static_cast<size_t>(n - 1)]) * an)(0, 0);
+    double hi0 = (an.transpose() * symmetricMidpoint(I[static_cast<size_t>(n - 1)]) * an)(0, 0);
+    if (free_axis >= 0) {  // lambda_min(S) <= lambda_max(K) <= trace(K) <= n sum_b trace(I_b)
+      hi0 = 0.0;
+      for (const IMatrix& Ib : I) hi0 += static_cast<double>(n) * symmetricMidpoint(Ib).trace();
+    }
     auto holds = [&](double lam) {
       try {
-        return chainFloorHolds(m, I, lam);
+        return chainFloorHolds(m, I, lam, free_axis);
       } catch (const std::domain_error&) {
         return false;
       }
@@ -2900,13 +2906,17 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     for (Eigen::Index a = 0; a < n - 1; ++a)
       for (Eigen::Index b = 0; b < n - 1; ++b) Sc(a, b) = Mm(r[a], r[b]) - Mm(r[a], e) * Mm(r[b], e) / Mm(e, e);
     const double lc = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Sc, Eigen::EigenvaluesOnly).eigenvalues()(0);
-    if (!(lc > 0.0)) return kInf;
     // ||b||^2 and d over the box (the natural enclosure met with the mean-value one)
     const IMatrix Mmv = meanValueForm(Mc, DM, ct.T);
     const Interval d = meet(Mbox(e, e), Mmv(e, e));
     Interval b2(0.0);
     for (Eigen::Index a : r) b2 += sqr(Interval(meet(Mbox(a, e), Mmv(a, e)).mag()));
     if (!(d.lo() > 0.0)) return kInf;
+    auto factor = [&](double lam) { return ((Interval(1.0) + b2 / sqr(Interval(d.lo()))) / Interval(lam)).hi(); };
+    // S >= schur_floor I at every theta (chainLambdaMinFloor without axis e; M_pi >= M-bar and the
+    // complement is monotone): a bound on boxes of any width, the relative ones below on narrow boxes
+    const double floored = L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor) : kInf;
+    if (!(lc > 0.0)) return floored;
     for (double frac : {0.8, 0.4}) {
       const double lam = frac * lc;
       IMatrix Ms = Mc, Mb = Mbox;
@@ -2921,8 +2931,9 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
         } catch (const std::domain_error&) {
         }
       }
-      if (lmin > 0.0) return ((Interval(1.0) + b2 / sqr(Interval(d.lo()))) / Interval(lam)).hi();
+      if (lmin > 0.0) return std::min(floored, factor(lam));
     }
+    return floored;
   } catch (const std::domain_error&) {
   }
   return kInf;
@@ -3230,6 +3241,10 @@ QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const Cer
     // passes along the chain, about 10 ms on the Panda: too costly for layoutOf's per-point
     // callers), where it beats globalLambdaMin's
     L.lambda_min_floor = std::max(L.lambda_min_floor, chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd));
+    if (k == QuantityKind::AlphaM1 && L.payload.body >= 0) {  // for payloadSchurFactor's axis
+      L.schur_axis = L.payload.body;
+      L.schur_floor = chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd, L.schur_axis);
+    }
   }
   QuantityResult res;
   res.key = quantityKey(k);

@@ -124,12 +124,18 @@ struct VariableLayout {
   // (provedPositiveSemidefinite3), so M-bar(theta) >= 0 at every theta.
   bool nominal_inertias_psd = false;
   // A lower bound on lambda_min(M_pi) at every theta and pi (globalLambdaMin where the payload is
-  // the only uncertain body, or there is none; 0 for no bound).
+  // the only uncertain body, or there is none; 0 for no bound). certifyQuantity raises it to
+  // chainLambdaMinFloor's where that is higher.
   double lambda_min_floor = 0.0;
   // Under the same condition: the central inertias (about each body's centre of mass, in its
   // frame) of the bodies below M_pi, enclosed, with lambda_min(M_pi) >= lambda_min(K) for K the
   // mass matrix of these inertias alone (its rotational part); empty for no such bound.
   std::vector<Mat3<Interval>> rotational_inertias;
+  // alpha_M1 (set by certifyQuantity, not by layoutOf): a lower bound on lambda_min of M-bar's
+  // Schur complement without joint schur_axis's row and column at every theta
+  // (chainLambdaMinFloor; 0 for none), for the payload's body where the payload lies on its axis.
+  int schur_axis = -1;
+  double schur_floor = 0.0;
   PayloadSite payload;
   // The enclosures hold only over the part of a box in W x V x Pi, not over all of it.
   bool inDomainOnly() const { return inner_speeds || w_multipliers || x_norm2_over_w < std::numeric_limits<double>::infinity(); }
@@ -172,9 +178,12 @@ double globalLambdaMin(const RobotModel& m);
 // between consecutive axes, which the joints do not change: several times higher on the Panda,
 // whose consecutive axes are perpendicular, and lambda_min(M) itself on the PUMA. 0 where no
 // bound forms (a prismatic joint, an axis other than a coordinate axis); N's bound needs every
-// mu_b >= 0, or = 0 where inertias_psd says every central inertia is >= 0.
+// mu_b >= 0, or = 0 where inertias_psd says every central inertia is >= 0. With free_axis >= 0:
+// the same bound on lambda_min of M-bar's Schur complement without that joint's row and column
+// (the complement is monotone, so M-bar >= K gives S(M-bar) >= S(K)), K - lam diag(1, .., 0, .., 1)
+// >= 0 being what the recursion proves.
 double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias,
-                           bool inertias_psd);
+                           bool inertias_psd, int free_axis = -1);
 // Is z in W x V x Pi (floating-point test, as for witnesses)?
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z);
