@@ -1359,6 +1359,21 @@ TEST_CASE("the global lambda_min bound holds at every configuration and is exact
   }
 }
 
+// K(q) = sum_b J_w,b^T R_b I_b R_b^T J_w,b, the mass matrix of the bodies' central inertias alone,
+// in floating point from forwardKinematics' axes and orientations and the lumped bodies'
+// inertias (not from the enclosures' central inertias)
+Eigen::MatrixXd rotationalMassMatrix(const RobotModel& m, const ChainFrames<double>& f) {
+  const int n = m.dof();
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+  for (int b = 0; b < n; ++b) {
+    Eigen::MatrixXd Jw = Eigen::MatrixXd::Zero(3, n);  // body b's angular-velocity Jacobian
+    for (int i = 0; i <= b; ++i) Jw.col(i) = f.z[static_cast<size_t>(i)];
+    const Eigen::Matrix3d& R = f.R[static_cast<size_t>(b)];
+    K += Jw.transpose() * R * m.joints[static_cast<size_t>(b)].body.inertia * R.transpose() * Jw;
+  }
+  return K;
+}
+
 TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a planar arm's closed form and the PUMA's value",
           "[bounds][soundness]") {
   // lambda_min(M) >= lambda_min(K) >= lambda_min(N), K the mass matrix of the central inertias
@@ -1381,12 +1396,11 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
       Eigen::VectorXd q(n);
       for (int i = 0; i < n; ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
       const ChainFrames<double> f = forwardKinematics<double>(m, q);
-      Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n), K = N;
+      const Eigen::MatrixXd K = rotationalMassMatrix(m, f);
+      Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n);
       for (int b = 0; b < n; ++b) {
         Eigen::MatrixXd Jw = Eigen::MatrixXd::Zero(3, n);  // body b's angular-velocity Jacobian
         for (int i = 0; i <= b; ++i) Jw.col(i) = f.z[static_cast<size_t>(i)];
-        const Eigen::Matrix3d& R = f.R[static_cast<size_t>(b)];
-        K += Jw.transpose() * R * m.joints[static_cast<size_t>(b)].body.inertia * R.transpose() * Jw;
         N += mu[static_cast<size_t>(b)] * Jw.transpose() * Jw;
       }
       out.N = std::min(out.N, lmin(N));
@@ -1410,6 +1424,9 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
     CHECK(f <= at.M);
     CHECK(f >= 0.98 * at.N);
     CHECK(f >= 3.0 * g);
+    // the split's cap (chainLambdaMinFloor): within a few per cent of the sampled minimum of K,
+    // where the greedy split alone stopped at about 0.6 of it
+    CHECK(f >= 0.85 * at.K);
   }
   {  // the PUMA: the floor is lambda_min(M) itself (the flange's inertia about its axis), where
      // the global bound is 0 (link 1's singular inertia)
@@ -1452,6 +1469,58 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
     CHECK(f == Approx(exact).epsilon(1e-7));
     CHECK(f <= at.M);
   }
+}
+
+TEST_CASE("the chain's floor on a box of angles holds at sampled configurations of the box and is tighter on narrow ones",
+          "[bounds][soundness]") {
+  // chainLambdaMinOnBox keeps a joint's anisotropy over a narrow range of its angle: checked
+  // against lambda_min(K) sampled in each box (K built in floating point), and against the
+  // floor over all angles, which it should beat on narrow boxes where K is well above it
+  const Setup s("data/problems/panda.yaml");
+  const int n = s.m.dof();
+  const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM2);
+  REQUIRE(L.rotational_inertias.size() == static_cast<size_t>(n));
+  const double global = chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd);
+  const VecX<Interval> lim = Workspace(s.m, WorkspaceSpec{}, "limits").limitBox();
+  auto lmin = [](const Eigen::MatrixXd& A) { return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues()(0); };
+  std::mt19937 rng(113);
+  for (double h : {0.02, 0.1, 0.3, 0.7}) {
+    int beats = 0, above = 0;
+    double ratio_sum = 0.0;
+    const int boxes = 8;
+    for (int t = 0; t < boxes; ++t) {
+      VecX<Interval> box(n);
+      Eigen::VectorXd c(n);
+      for (int i = 0; i < n; ++i) {
+        c(i) = std::uniform_real_distribution<double>(lim(i).lo() + h, lim(i).hi() - h)(rng);
+        box(i) = Interval(c(i) - h, c(i) + h);
+      }
+      const double at_centre = lmin(rotationalMassMatrix(s.m, forwardKinematics<double>(s.m, c)));
+      const double f = chainLambdaMinOnBox(s.m, L.rotational_inertias, box, 0.0, at_centre, 30);
+      double sampled = at_centre;
+      for (int r = 0; r < 400; ++r) {
+        Eigen::VectorXd q(n);
+        for (int i = 0; i < n; ++i) q(i) = std::uniform_real_distribution<double>(box(i).lo(), box(i).hi())(rng);
+        if (r < 2 * n) q(r / 2) = r % 2 ? box(r / 2).hi() : box(r / 2).lo();  // the ends of each range
+        sampled = std::min(sampled, lmin(rotationalMassMatrix(s.m, forwardKinematics<double>(s.m, q))));
+      }
+      INFO("half-width " << h << ", box " << t << ": floor " << f << ", sampled lambda_min(K) " << sampled
+                         << ", over all angles " << global);
+      CHECK(f <= sampled);
+      ratio_sum += f / sampled;
+      beats += f > global;
+      above += sampled > 1.2 * global;
+    }
+    INFO("half-width " << h << ": mean floor / sampled " << ratio_sum / boxes << ", " << beats << " of " << above
+                       << " boxes well above the global floor beat it");
+    if (h <= 0.1) {
+      CHECK(ratio_sum / boxes >= 0.8);
+      CHECK(beats >= above);
+    }
+  }
+  // no bound forms without the chain's axes, nor with a target it cannot prove
+  CHECK(chainLambdaMinOnBox(s.m, {}, lim, 0.0, 1.0, 10) == 0.0);
+  CHECK(chainLambdaMinOnBox(s.m, L.rotational_inertias, lim, 0.0, 10.0, 0, 1.0) == 0.0);
 }
 
 TEST_CASE("alpha_M2 and alpha_M1 of the 7-joint arm are finite on boxes of any width, and hold", "[bounds][soundness]") {

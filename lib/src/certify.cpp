@@ -1342,7 +1342,19 @@ SplitDual splitDual(const MatX<IDual>& GD, const DualSlots& S) {
 // delta, alpha = lambda_min(A - t t^T / delta), in a basis (E, a)); T - L >= 0 is proved in
 // interval arithmetic, as every pivot is. Joint free_axis's rate carries no - lam t^2: the form
 // then proves K - lam diag(1, .., 0, .., 1) >= 0, the Schur complement without that axis >= lam I.
-bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, double lam, int free_axis = -1) {
+//
+// With `angles` (a box's joint angles), a joint k >= 1 whose range is [c - h, c + h] with h <= pi/4
+// may instead take a bound for that range only: in the basis (E, a), T >= diag(X, beta) with X = A
+// - t t^T / delta (proved as above), and for |theta - c| <= h, Rot(theta - c) X Rot(theta - c)^T >=
+// X - g(h) r I, r the norm of X's traceless part (which turns by 2 (theta - c); cos 2 s D_c + sin 2 s
+// D_c' >= D_c - (1 - cos 2 h + sin 2 h) r I), so P_{k-1} = Ro Rot_a(c) L' Rot_a(c)^T Ro^T with L' =
+// E (X - g r I) E^T + beta a a^T. It keeps the anisotropy that the invariant L gives up, at a cost
+// of O(h); the larger next pivot chooses between the two. `scan` is the number of deltas tried,
+// up to cap |tau| (tau = a^T T a < 0 for lam > 0): the largest next pivot alone is a greedy
+// choice, and a large delta that serves it (the next axis perpendicular to a) leaves beta = tau -
+// delta, along a, far below what the joints further in can make up for.
+bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, double lam, int free_axis = -1,
+                     const VecX<Interval>* angles = nullptr, int scan = 257, double cap = kInf) {
   const int n = m.dof();
   IMatrix P = IMatrix::Constant(3, 3, Interval(0.0));
   for (int k = n - 1; k >= 0; --k) {
@@ -1367,26 +1379,98 @@ bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, d
     const double c = (Ro.transpose() * m.joints[static_cast<size_t>(k - 1)].axis).dot(ad), c2 = c * c, s2 = 1.0 - c2;
     const double scale = std::max(std::fabs(tau), A.norm());
     if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+    // the box's own range of theta_k, where it is narrow: its centre c, g(h) rounded up, and the
+    // next axis in the frame turned by c (in floating point: it only chooses)
+    double cen = 0.0, gh = kInf;
+    Eigen::Vector2d gE = Eigen::Vector2d::Zero();
+    if (angles && std::isfinite((*angles)(k).lo()) && std::isfinite((*angles)(k).hi())) {
+      const Interval& th = (*angles)(k);
+      cen = th.mid();
+      const Interval h(std::max(rnd::up(th.hi() - cen), rnd::up(cen - th.lo())));
+      if (h.hi() <= 0.78) {  // below pi/4
+        gh = (Interval(1.0) - cos(Interval(2.0) * h) + sin(Interval(2.0) * h)).hi();
+        const Eigen::Vector3d gn = Eigen::AngleAxisd(cen, ad).toRotationMatrix().transpose() * Ro.transpose() *
+                                   m.joints[static_cast<size_t>(k - 1)].axis;
+        gE = E.transpose() * gn;
+      }
+    }
     double best = -kInf, alpha = 0.0, beta = 0.0;
-    for (int i = 0; i <= 256; ++i) {  // delta from 1e-12 to 1e4 times the scale
-      const double delta = scale * std::pow(10.0, -12.0 + i / 16.0);
-      const double al = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Eigen::Matrix2d(A - t * t.transpose() / delta)).eigenvalues()(0);
+    bool ranged = false;
+    Eigen::Matrix2d X = Eigen::Matrix2d::Zero();
+    for (int i = 0; i < scan; ++i) {  // delta from 1e-12 to 1e4 times the scale
+      const double delta = scale * std::pow(10.0, -12.0 + 16.0 * i / std::max(1, scan - 1));
+      const Eigen::Matrix2d Xd = A - t * t.transpose() / delta;
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(Xd);
+      const double al = es.eigenvalues()(0);
       const double be = tau - delta;
+      if (delta > cap * std::fabs(tau)) break;
       if (al * s2 + be * c2 > best) {
         best = al * s2 + be * c2;
         alpha = al;
         beta = be;
+        ranged = false;
+      }
+      if (std::isfinite(gh)) {  // X - g r I, r = (l_max - l_min) / 2, along the next axis
+        const double r = 0.5 * (es.eigenvalues()(1) - al);
+        const double v = gE.dot(Xd * gE) - gh * r * gE.squaredNorm() + be * c2;
+        if (v > best) {
+          best = v;
+          beta = be;
+          X = Xd;
+          ranged = true;
+        }
       }
     }
-    alpha -= 1e-9 * scale;  // a margin for T - L's proof
-    beta -= 1e-9 * scale;
-    IMatrix L = toInterval(Eigen::MatrixXd(Eigen::Matrix3d::Identity() * alpha));
     const IMatrix aat = mul(a, IMatrix(a.transpose()));
+    const IMatrix EI = toInterval(Eigen::MatrixXd(E));
+    if (!ranged) {
+      alpha -= 1e-9 * scale;  // a margin for T - L's proof
+      beta -= 1e-9 * scale;
+      IMatrix L = toInterval(Eigen::MatrixXd(Eigen::Matrix3d::Identity() * alpha));
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) L(i, j) += (Interval(beta) - Interval(alpha)) * aat(i, j);
+      if (!(symmetricEigenvalueBounds(IMatrix(T - L)).min_lower >= 0.0)) return false;
+      const IMatrix RoI = toInterval(Eigen::MatrixXd(Ro));
+      P = mul(mul(RoI, L), IMatrix(RoI.transpose()));
+      continue;
+    }
+    X(0, 1) = X(1, 0) = 0.5 * (X(0, 1) + X(1, 0));  // symmetric, for r below
+    X -= 1e-9 * scale * Eigen::Matrix2d::Identity();
+    beta -= 1e-9 * scale;
+    // T >= D = E X E^T + beta a a^T, proved; then Rot_a(theta) D Rot_a(theta)^T >= Rot_a(c) L'
+    // Rot_a(c)^T over the range, with r >= the norm of X's traceless part
+    IMatrix D = mul(mul(EI, toInterval(Eigen::MatrixXd(X))), IMatrix(EI.transpose()));
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) L(i, j) += (Interval(beta) - Interval(alpha)) * aat(i, j);
-    if (!(symmetricEigenvalueBounds(IMatrix(T - L)).min_lower >= 0.0)) return false;
-    const IMatrix RoI = toInterval(Eigen::MatrixXd(Ro));
-    P = mul(mul(RoI, L), IMatrix(RoI.transpose()));
+      for (int j = 0; j < 3; ++j) D(i, j) += Interval(beta) * aat(i, j);
+    if (!(symmetricEigenvalueBounds(IMatrix(T - D)).min_lower >= 0.0)) return false;
+    const Interval r = sqrt(sqr((Interval(X(0, 0)) - Interval(X(1, 1))) / Interval(2.0)) + sqr(Interval(0.5 * (X(0, 1) + X(1, 0)))));
+    if (X(0, 1) != X(1, 0)) return false;  // symmetric by construction; else r would not bound it
+    const IMatrix EEt = mul(EI, IMatrix(EI.transpose()));
+    IMatrix Lr = D;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Lr(i, j) -= Interval(gh) * r * EEt(i, j);
+    // Rot_a(c) with cos c and sin c enclosed: an enclosure of the exact turn by c
+    const Interval cc = cos(Interval(cen)), sc = sin(Interval(cen));
+    IMatrix Rc = aat;  // a a^T + cos c (I - a a^T) + sin c [a]x
+    const IMatrix ax = toInterval(Eigen::MatrixXd(detail::skew(Vec3<double>(ad))));
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Rc(i, j) += cc * (Interval(i == j ? 1.0 : 0.0) - aat(i, j)) + sc * ax(i, j);
+    const IMatrix RoR = mul(toInterval(Eigen::MatrixXd(Ro)), Rc);
+    P = mul(mul(RoR, Lr), IMatrix(RoR.transpose()));
+  }
+  return true;
+}
+}  // namespace
+
+namespace {
+// every joint revolute about a coordinate axis (+-1 in one entry, exactly): Rot_a a = a, a a^T is
+// exact, and the basis E of chainFloorHolds is exactly orthonormal
+bool chainAxesExact(const RobotModel& m) {
+  for (const ChainJoint& j : m.joints) {
+    const Eigen::Vector3d& a = j.axis;
+    const int ones = (std::fabs(a(0)) == 1.0) + (std::fabs(a(1)) == 1.0) + (std::fabs(a(2)) == 1.0);
+    const int zeros = (a(0) == 0.0) + (a(1) == 0.0) + (a(2) == 0.0);
+    if (j.kind != JointKind::Revolute || ones != 1 || zeros != 2) return false;
   }
   return true;
 }
@@ -1396,14 +1480,7 @@ double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>
                            int free_axis) try {
   const int n = m.dof();
   if (n == 0 || static_cast<int>(central_inertias.size()) != n || free_axis >= n || (free_axis >= 0 && n < 2)) return 0.0;
-  for (const ChainJoint& j : m.joints) {
-    // a revolute joint about a coordinate axis (+-1 in one entry, exactly: Rot_a a = a, and a a^T
-    // is exact)
-    const Eigen::Vector3d& a = j.axis;
-    const int ones = (std::fabs(a(0)) == 1.0) + (std::fabs(a(1)) == 1.0) + (std::fabs(a(2)) == 1.0);
-    const int zeros = (a(0) == 0.0) + (a(1) == 0.0) + (a(2) == 0.0);
-    if (j.kind != JointKind::Revolute || ones != 1 || zeros != 2) return 0.0;
-  }
+  if (!chainAxesExact(m)) return 0.0;
   // the recursion for K (each body's central inertia, in its frame) and for N (mu_b I)
   std::vector<IMatrix> K(static_cast<size_t>(n)), N(static_cast<size_t>(n));
   bool with_N = true;
@@ -1431,28 +1508,86 @@ double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>
       hi0 = 0.0;
       for (const IMatrix& Ib : I) hi0 += static_cast<double>(n) * symmetricMidpoint(Ib).trace();
     }
-    auto holds = [&](double lam) {
-      try {
-        return chainFloorHolds(m, I, lam, free_axis);
-      } catch (const std::domain_error&) {
-        return false;
+    if (!(hi0 > 0.0) || !std::isfinite(hi0)) return 0.0;
+    double out = 0.0;
+    // the best over a few caps on the split (chainFloorHolds): on the Panda 0.3 gives K's bound
+    // 2.81e-3 where no cap gives 1.87e-3; on the PUMA's complement no cap does best
+    for (double cap : {0.1, 0.2, 0.3, 0.5, 1.0, 2.0, kInf}) {
+      auto holds = [&](double lam) {
+        try {
+          return chainFloorHolds(m, I, lam, free_axis, nullptr, 257, cap);
+        } catch (const std::domain_error&) {
+          return false;
+        }
+      };
+      double lo = 0.0, hi = hi0;
+      if (holds(hi)) lo = hi;
+      for (int it = 0; it < 48 && lo < hi; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (holds(mid) ? lo : hi) = mid;
       }
-    };
-    double lo = 0.0, hi = hi0;
-    if (!(hi > 0.0) || !std::isfinite(hi)) return 0.0;
-    if (holds(hi)) lo = hi;
-    for (int it = 0; it < 48 && lo < hi; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (holds(mid) ? lo : hi) = mid;
+      out = std::max(out, lo);
     }
-    return lo;
+    return out;
   };
   const double lo = std::max(largest(K), with_N ? largest(N) : 0.0);
   // the steps' origin rotations are orthogonal only to rounding: a relative margin far above it
-  return rnd::down(lo * (1.0 - 1e-9));
+  return lo > 0.0 ? rnd::down(lo * (1.0 - 1e-9)) : 0.0;  // (rnd::down(0) is below 0)
 } catch (const std::domain_error&) {  // an eigenvalue bound that did not form: no floor
   return 0.0;
 }
+
+double chainLambdaMinOnBox(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias,
+                           const VecX<Interval>& angles, double lo, double hi, int steps, double target) try {
+  const int n = m.dof();
+  if (n == 0 || static_cast<int>(central_inertias.size()) != n || angles.size() < n || !chainAxesExact(m)) return 0.0;
+  std::vector<IMatrix> K;
+  for (const Mat3<Interval>& I : central_inertias) K.emplace_back(IMatrix(I));
+  const VecX<Interval> q = angles.head(n);
+  auto holds = [&](double lam) {
+    try {
+      return chainFloorHolds(m, K, lam, -1, &q, 33, 0.5);
+    } catch (const std::domain_error&) {
+      return false;
+    }
+  };
+  // as in chainLambdaMinFloor, a relative margin for the origin rotations' rounding: lam is
+  // proved, lam (1 - 1e-9) returned (the target is raised to stay above it after the margin)
+  const double margin = 1.0 - 1e-9;
+  lo = std::max(lo, 0.0);
+  if (std::isfinite(target) && target > 0.0) {
+    const double t = target * (1.0 + 4e-9);
+    if (t > lo && t <= hi) {
+      if (holds(t)) return rnd::down(t * margin);
+      hi = t;
+    }
+  }
+  double best = 0.0;
+  for (int it = 0; it < steps && lo < hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (holds(mid)) best = lo = mid;
+    else hi = mid;
+  }
+  return best > 0.0 ? rnd::down(best * margin) : 0.0;  // (rnd::down(0) is below 0)
+} catch (const std::domain_error&) {
+  return 0.0;
+}
+
+namespace {
+// alpha_M2's use of chainLambdaMinOnBox on a box (a joint with an invariant angle, which the
+// layout fixes, counts as free): above `have` (already proved), below lambda_min(M) at the box's
+// centre, 1 / enough tried first, so that a box it settles costs one pass.
+double chainFloorOnBox(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, double have, double enough) {
+  const int n = p.robot().dof();
+  VecX<Interval> q = box.head(n);
+  if (L.drop_first) q(0) = Interval(-kInf, kInf);
+  if (L.drop_last) q(n - 1) = Interval(-kInf, kInf);
+  const double at_centre = quantityAt(p, QuantityKind::AlphaM2, L, centre(box));
+  const double hi = at_centre > 0.0 && std::isfinite(at_centre) ? 1.0 / at_centre : 0.0;
+  const double target = std::isfinite(enough) && enough > 0.0 ? (Interval(1.0) / Interval(enough)).hi() : 0.0;
+  return chainLambdaMinOnBox(p.robot(), L.rotational_inertias, q, have, hi, 5, target);
+}
+}  // namespace
 
 namespace {
 
@@ -3157,6 +3292,11 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       !(phiUpper(phiOf(k), lam) <= 1.25 * quantityAt(p, k, L, centre(box)))) {
     const double lk = rotationalLambdaMin(p, L, box);
     if (lk > 0.0) lam = tighter(lam, -lk);
+  }
+  // still unsettled (a wide box): the chain's floor over the box's own angles
+  if (k == QuantityKind::AlphaM2 && !L.rotational_inertias.empty() && !(phiUpper(phiOf(k), lam) <= enough)) {
+    const double lb = chainFloorOnBox(p, L, box, lam < 0.0 ? -lam : 0.0, enough);
+    if (lb > 0.0) lam = tighter(lam, -lb);
   }
   return phiUpper(phiOf(k), lam);
 }

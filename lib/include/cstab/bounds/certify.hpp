@@ -184,6 +184,14 @@ double globalLambdaMin(const RobotModel& m);
 // >= 0 being what the recursion proves.
 double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias,
                            bool inertias_psd, int free_axis = -1);
+// The same recursion for K over a box of joint angles (angles; an unbounded range counts as any
+// angle): a joint whose range has half-width h <= 0.78 may keep the anisotropy of its body's
+// 3 x 3 form, turned to the range's centre, at a cost of O(h) (docs/bounds.md). Returns a lam
+// with K(theta) - lam I >= 0 proved at every theta of the box: `target` if that is proved (and
+// in (lo, hi]), else the best of `steps` bisection steps on [lo, hi] (0 for none proved).
+// alpha_M2's enclosure uses it on boxes its other bounds leave unsettled.
+double chainLambdaMinOnBox(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias,
+                           const VecX<Interval>& angles, double lo, double hi, int steps, double target = 0.0);
 // Is z in W x V x Pi (floating-point test, as for witnesses)?
 bool inDomain(const BoundsProblem& p, QuantityKind k, const Eigen::VectorXd& z);
 bool inDomain(const BoundsProblem& p, const VariableLayout& L, const Eigen::VectorXd& z);
