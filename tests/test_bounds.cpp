@@ -1514,7 +1514,7 @@ TEST_CASE("the chain's floor on a box of angles holds at sampled configurations 
     INFO("half-width " << h << ": mean floor / sampled " << ratio_sum / boxes << ", " << beats << " of " << above
                        << " boxes well above the global floor beat it");
     if (h <= 0.1) {
-      CHECK(ratio_sum / boxes >= 0.8);
+      CHECK(ratio_sum / boxes >= 0.95);  // 0.925 and 0.897 without T's own turn (rho), 0.994 and 0.962 with it
       CHECK(beats >= above);
     }
   }

@@ -1349,7 +1349,10 @@ SplitDual splitDual(const MatX<IDual>& GD, const DualSlots& S) {
 // X - g(h) r I, r the norm of X's traceless part (which turns by 2 (theta - c); cos 2 s D_c + sin 2 s
 // D_c' >= D_c - (1 - cos 2 h + sin 2 h) r I), so P_{k-1} = Ro Rot_a(c) L' Rot_a(c)^T Ro^T with L' =
 // E (X - g r I) E^T + beta a a^T. It keeps the anisotropy that the invariant L gives up, at a cost
-// of O(h); the larger next pivot chooses between the two. `scan` is the number of deltas tried,
+// of O(h). Or T itself, turned: Rot(s) T Rot(s)^T >= T - rho I for |s| <= h, rho = 2 r_A sin h +
+// 2 sin(h / 2) ||t|| (r_A the norm of A's traceless part), which gives up no split at all, so
+// P_{k-1} = Ro Rot_a(c) (T - rho I) Rot_a(c)^T Ro^T; the larger next pivot chooses between the
+// three. `scan` is the number of deltas tried,
 // up to cap |tau| (tau = a^T T a < 0 for lam > 0): the largest next pivot alone is a greedy
 // choice, and a large delta that serves it (the next axis perpendicular to a) leaves beta = tau -
 // delta, along a, far below what the joints further in can make up for.
@@ -1383,20 +1386,35 @@ bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, d
     // next axis in the frame turned by c (in floating point: it only chooses)
     double cen = 0.0, gh = kInf;
     Eigen::Vector2d gE = Eigen::Vector2d::Zero();
+    Eigen::Vector3d gn = Eigen::Vector3d::Zero();
     if (angles && std::isfinite((*angles)(k).lo()) && std::isfinite((*angles)(k).hi())) {
       const Interval& th = (*angles)(k);
       cen = th.mid();
       const Interval h(std::max(rnd::up(th.hi() - cen), rnd::up(cen - th.lo())));
       if (h.hi() <= 0.78) {  // below pi/4
         gh = (Interval(1.0) - cos(Interval(2.0) * h) + sin(Interval(2.0) * h)).hi();
-        const Eigen::Vector3d gn = Eigen::AngleAxisd(cen, ad).toRotationMatrix().transpose() * Ro.transpose() *
-                                   m.joints[static_cast<size_t>(k - 1)].axis;
+        gn = Eigen::AngleAxisd(cen, ad).toRotationMatrix().transpose() * Ro.transpose() *
+             m.joints[static_cast<size_t>(k - 1)].axis;
         gE = E.transpose() * gn;
       }
     }
     double best = -kInf, alpha = 0.0, beta = 0.0;
-    bool ranged = false;
+    bool ranged = false, keep = false;
     Eigen::Matrix2d X = Eigen::Matrix2d::Zero();
+    // T itself, turned over the range: for |s| <= h, Rot(s) T Rot(s)^T - T has E-block norm 2 r_A
+    // |sin s| (A's traceless part turns by 2 s) and off-diagonal t - Rot(s) t of norm 2 |sin(s/2)|
+    // ||t||, so Rot(s) T Rot(s)^T >= T - rho I, rho = 2 r_A sin h + 2 sin(h/2) ||t||: no split
+    double rho_f = kInf;
+    if (std::isfinite(gh)) {
+      const double hf = std::max((*angles)(k).hi() - cen, cen - (*angles)(k).lo());
+      rho_f = 2.0 * std::sqrt(0.25 * (A(0, 0) - A(1, 1)) * (A(0, 0) - A(1, 1)) + A(0, 1) * A(0, 1)) * std::sin(hf) +
+              2.0 * std::sin(0.5 * hf) * t.norm();
+      const double v = gn.dot(Tm * gn) - rho_f;
+      if (v > best) {
+        best = v;
+        keep = true;
+      }
+    }
     for (int i = 0; i < scan; ++i) {  // delta from 1e-12 to 1e4 times the scale
       const double delta = scale * std::pow(10.0, -12.0 + 16.0 * i / std::max(1, scan - 1));
       const Eigen::Matrix2d Xd = A - t * t.transpose() / delta;
@@ -1408,7 +1426,7 @@ bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, d
         best = al * s2 + be * c2;
         alpha = al;
         beta = be;
-        ranged = false;
+        ranged = keep = false;
       }
       if (std::isfinite(gh)) {  // X - g r I, r = (l_max - l_min) / 2, along the next axis
         const double r = 0.5 * (es.eigenvalues()(1) - al);
@@ -1418,11 +1436,38 @@ bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, d
           beta = be;
           X = Xd;
           ranged = true;
+          keep = false;
         }
       }
     }
     const IMatrix aat = mul(a, IMatrix(a.transpose()));
     const IMatrix EI = toInterval(Eigen::MatrixXd(E));
+    // Rot_a(c) with cos c and sin c enclosed: an enclosure of the exact turn by c
+    const auto turnByCentre = [&]() {
+      const Interval cc = cos(Interval(cen)), sc = sin(Interval(cen));
+      IMatrix Rc = aat;  // a a^T + cos c (I - a a^T) + sin c [a]x
+      const IMatrix ax = toInterval(Eigen::MatrixXd(detail::skew(Vec3<double>(ad))));
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) Rc(i, j) += cc * (Interval(i == j ? 1.0 : 0.0) - aat(i, j)) + sc * ax(i, j);
+      return IMatrix(mul(toInterval(Eigen::MatrixXd(Ro)), Rc));
+    };
+    if (keep) {
+      // rho in interval arithmetic over every symmetric member of T: A's off-diagonal entries
+      // hulled, h and sin rounded outward
+      const IMatrix AI = mul(mul(IMatrix(EI.transpose()), T), EI);
+      const IMatrix tI = mul(mul(IMatrix(EI.transpose()), T), a);
+      const Interval a01 = hull(AI(0, 1), AI(1, 0));
+      const Interval rA = sqrt(sqr((AI(0, 0) - AI(1, 1)) / Interval(2.0)) + sqr(a01));
+      const Interval tn = sqrt(sqr(tI(0, 0)) + sqr(tI(1, 0)));
+      const Interval& th = (*angles)(k);
+      const Interval h(std::max(rnd::up(th.hi() - cen), rnd::up(cen - th.lo())));
+      const Interval rho = Interval(2.0) * rA * sin(h) + Interval(2.0) * sin(h / Interval(2.0)) * tn;
+      IMatrix Tr = T;
+      for (int i = 0; i < 3; ++i) Tr(i, i) -= Interval(rho.hi());
+      const IMatrix RoR = turnByCentre();
+      P = mul(mul(RoR, Tr), IMatrix(RoR.transpose()));
+      continue;
+    }
     if (!ranged) {
       alpha -= 1e-9 * scale;  // a margin for T - L's proof
       beta -= 1e-9 * scale;
@@ -1449,13 +1494,7 @@ bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, d
     IMatrix Lr = D;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) Lr(i, j) -= Interval(gh) * r * EEt(i, j);
-    // Rot_a(c) with cos c and sin c enclosed: an enclosure of the exact turn by c
-    const Interval cc = cos(Interval(cen)), sc = sin(Interval(cen));
-    IMatrix Rc = aat;  // a a^T + cos c (I - a a^T) + sin c [a]x
-    const IMatrix ax = toInterval(Eigen::MatrixXd(detail::skew(Vec3<double>(ad))));
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) Rc(i, j) += cc * (Interval(i == j ? 1.0 : 0.0) - aat(i, j)) + sc * ax(i, j);
-    const IMatrix RoR = mul(toInterval(Eigen::MatrixXd(Ro)), Rc);
+    const IMatrix RoR = turnByCentre();
     P = mul(mul(RoR, Lr), IMatrix(RoR.transpose()));
   }
   return true;
