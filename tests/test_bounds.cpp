@@ -1281,7 +1281,7 @@ TEST_CASE("alpha_M1 with a point-mass payload: Woodbury's form holds over wide p
   checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.005, 12, 59, 61, 400, 0.25, 10, 1.0, 4.0);
 }
 
-TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wide boxes and stay within 25x",
+TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wide boxes and stay within 12x",
           "[bounds][soundness]") {
   // M_pi = M-bar + B B^T (B = m^1/2 J^T) with M-bar >= 0 gives ||X|| <= (alpha_M2 m ||J||^2)^1/2,
   // the square root of the ratio bound sigma_max(M-bar - M_pi) alpha_M2 (some 10^4 on such
@@ -1289,8 +1289,43 @@ TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wi
   // the flange's axis alpha_M2 gives way to 1 / lambda_min of the Schur complement without
   // that axis (payloadSchurFactor). 0.2 rad boxes over the whole payload set: the largest upper /
   // sampled maximum was 2857 with the ratio, 34.9 with the first square-root bound alone, 18.4
-  // with both.
-  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 10, 0.5, 25.0);
+  // with both, and 9.21 since the bounds take lambda_min of M-bar (or of its complement) with
+  // the factor 1/4 of the lemma below.
+  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 10, 0.5, 12.0);
+}
+
+TEST_CASE("the square-root bounds' lemma: ||(A + B B^T)^-1 B||^2 <= 1 / (4 lambda_min(A)), attained", "[bounds]") {
+  // With W = A^-1/2 B, (A + B B^T)^-1 B = A^-1/2 W (I + W^T W)^-1, whose singular values are
+  // s / (1 + s^2) <= 1/2 (payloadSchurFactor, alpha_M1's square-root bound). Random A with
+  // eigenvalues over five decades, B of 3 columns at scales from 1e-3 to 1e3; then the case
+  // that attains it: B = u along A's smallest eigenvector u with ||A^-1/2 B|| = 1.
+  std::mt19937 rng(211);
+  std::normal_distribution<double> g(0.0, 1.0);
+  double worst = 0.0;
+  for (int t = 0; t < 300; ++t) {
+    const int n = 6;
+    Eigen::MatrixXd Q = Eigen::MatrixXd::NullaryExpr(n, n, [&]() { return g(rng); });
+    Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Q).householderQ();
+    Eigen::VectorXd ev(n);
+    for (int i = 0; i < n; ++i) ev(i) = std::pow(10.0, -5.0 + 5.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
+    const Eigen::MatrixXd A = Q * ev.asDiagonal() * Q.transpose();
+    const double scale = std::pow(10.0, -3.0 + 6.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
+    const Eigen::MatrixXd B = scale * Eigen::MatrixXd::NullaryExpr(n, 3, [&]() { return g(rng); });
+    const Eigen::MatrixXd Mp = A + B * B.transpose();
+    const Eigen::MatrixXd X = Mp.ldlt().solve(B);
+    const double s2 = Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues()(0);
+    const double r = s2 * s2 * 4.0 * ev.minCoeff();
+    worst = std::max(worst, r);
+  }
+  INFO("largest ||(A + B B^T)^-1 B||^2 4 lambda_min(A): " << worst);
+  CHECK(worst <= 1.0 + 1e-9);
+  CHECK(worst >= 0.5);  // the random cases come near it (0.997 with this seed)
+  // attained: A = diag(1e-4, 1, 2, 3), B = 1e-2 e_1 (s = 1)
+  Eigen::MatrixXd A = Eigen::Vector4d(1e-4, 1.0, 2.0, 3.0).asDiagonal();
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(4, 1);
+  B(0, 0) = 1e-2;
+  const Eigen::MatrixXd X = (A + B * B.transpose()).ldlt().solve(B);
+  CHECK(X.squaredNorm() * 4.0 * 1e-4 == Approx(1.0).epsilon(1e-12));
 }
 
 TEST_CASE("the global lambda_min bound holds at every configuration and is exact for parallel axes without mass",

@@ -3053,6 +3053,10 @@ double rotationalLambdaMin(const BoundsProblem& p, const VariableLayout& L, cons
 // and this returns the factor (1 + ||b||^2 / d^2) / lam, +inf where it is not proved. b and d
 // are M-bar's (row e of B B^T is zero). lambda_max(S^-1) is the wrist's, not the flange's
 // inertia about its own axis, which alpha_M2 carries: some 30 times smaller on the PUMA.
+// Where lam bounds S-bar itself (the chain's floor; the relative bounds where the box's lightest
+// mass is 0), a quarter of that: with W = S-bar^-1/2 B_r, S^-1 B_r = S-bar^-1/2 W (I + W^T W)^-1,
+// whose singular values s / (1 + s^2) are at most 1/2, so ||S^-1 B_r||^2 <= 1 / (4 lam).
+bool mpiIsNominal(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box);
 double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
   const Eigen::Index n = J.cols();
   int e = -1, zeros = 0;
@@ -3086,10 +3090,14 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     Interval b2(0.0);
     for (Eigen::Index a : r) b2 += sqr(Interval(meet(Mbox(a, e), Mmv(a, e)).mag()));
     if (!(d.lo() > 0.0)) return kInf;
-    auto factor = [&](double lam) { return ((Interval(1.0) + b2 / sqr(Interval(d.lo()))) / Interval(lam)).hi(); };
-    // S >= schur_floor I at every theta (chainLambdaMinFloor without axis e; M_pi >= M-bar and the
+    // quarter: lam bounds S-bar, not only S (above); 0.25 is exact
+    auto factor = [&](double lam, bool quarter) {
+      return ((Interval(1.0) + b2 / sqr(Interval(d.lo()))) / Interval(lam) * Interval(quarter ? 0.25 : 1.0)).hi();
+    };
+    // S-bar >= schur_floor I at every theta (chainLambdaMinFloor without axis e, on K <= M-bar; the
     // complement is monotone): a bound on boxes of any width, the relative ones below on narrow boxes
-    const double floored = L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor) : kInf;
+    const double floored = L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor, true) : kInf;
+    const bool light_is_nominal = mpiIsNominal(p, L, light);  // then the relative bounds prove S-bar >= lam
     if (!(lc > 0.0)) return floored;
     for (double frac : {0.8, 0.4}) {
       const double lam = frac * lc;
@@ -3105,7 +3113,7 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
         } catch (const std::domain_error&) {
         }
       }
-      if (lmin > 0.0) return std::min(floored, factor(lam));
+      if (lmin > 0.0) return std::min(floored, factor(lam, light_is_nominal));
     }
     return floored;
   } catch (const std::domain_error&) {
@@ -3310,6 +3318,15 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         const Interval mtop(box(L.n + L.nv + p.uncertainty->payloadMass()).hi());
         if (std::isfinite(sJ)) {
           lam = tighter(lam, (Interval(m2) * mtop * Interval(std::max(sJ, 0.0))).hi());
+          // and with W = M-bar^-1/2 B, M_pi^-1 B = M-bar^-1/2 W (I + W^T W)^-1, whose singular values
+          // s / (1 + s^2) are at most 1/2: ||X||^2 <= lambda_max(M-bar^-1) m ||J||^2 / 4, with
+          // lambda_max(M-bar^-1) <= 1 / the chain's floor at every theta, and <= alpha_M2 where the
+          // box's lightest mass is 0 (M_pi there is M-bar)
+          double inv_nominal = mpiIsNominal(p, L, lightestMasses(p, L, box)) ? m2 : kInf;
+          if (L.lambda_min_floor > 0.0)
+            inv_nominal = std::min(inv_nominal, (Interval(1.0) / Interval(L.lambda_min_floor)).hi());
+          if (std::isfinite(inv_nominal))
+            lam = tighter(lam, (Interval(inv_nominal) * Interval(0.25) * mtop * Interval(std::max(sJ, 0.0))).hi());
           lam = tighter(lam, (Interval(payloadSchurFactor(p, L, box, J)) * mtop * Interval(std::max(sJ, 0.0))).hi());
         }
       }
