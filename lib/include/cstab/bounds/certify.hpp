@@ -123,9 +123,11 @@ struct VariableLayout {
   // Every nominal body has a mass >= 0 and a central inertia proved positive semidefinite
   // (provedPositiveSemidefinite3), so M-bar(theta) >= 0 at every theta.
   bool nominal_inertias_psd = false;
-  // A lower bound on lambda_min(M_pi) at every theta and pi (globalLambdaMin where the payload is
-  // the only uncertain body, or there is none; 0 for no bound). certifyQuantity raises it to
-  // chainLambdaMinFloor's where that is higher.
+  // A lower bound on lambda_min(M-bar), the payload-free mass matrix, at every theta, and so on
+  // lambda_min(M_pi) at every pi (globalLambdaMin where the payload is the only uncertain body, or
+  // there is none; 0 for no bound). certifyQuantity raises it to chainLambdaMinFloor's where that
+  // is higher. It must stay M-bar's: alpha_M1's square-root bounds take a quarter of 1 / it,
+  // which a bound of M_pi at a positive mass would not allow.
   double lambda_min_floor = 0.0;
   // Under the same condition: the central inertias (about each body's centre of mass, in its
   // frame) of the bodies below M_pi, enclosed, with lambda_min(M_pi) >= lambda_min(K) for K the
