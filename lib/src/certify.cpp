@@ -3041,6 +3041,16 @@ double rotationalLambdaMin(const BoundsProblem& p, const VariableLayout& L, cons
   }
 }
 
+// M_pi over the box is M-bar's mass matrix (nominalBodies, whose enclosure affineMassForm takes)
+// exactly: no uncertainty set, or the payload its only uncertain body and the box's payload
+// mass exactly 0 (lightestMasses puts alpha_M2 there), where the payload adds m (.) = 0
+bool mpiIsNominal(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  if (!p.uncertain()) return true;
+  if (!p.uncertainty->onlyPayloadInBodies() || !L.np) return false;
+  const Interval mass = box(L.n + L.nv + p.uncertainty->payloadMass());
+  return mass.lo() == 0.0 && mass.hi() == 0.0;
+}
+
 // The square-root bound of alpha_M1 (upperCore) with alpha_M2 = lambda_max(M_pi^-1) replaced,
 // where the payload's Jacobian J has one column e exactly 0 over the box (the PUMA's flange
 // axis, with the payload on it): then B = m^1/2 J^T has row e zero, and with r the other rows,
@@ -3056,7 +3066,6 @@ double rotationalLambdaMin(const BoundsProblem& p, const VariableLayout& L, cons
 // Where lam bounds S-bar itself (the chain's floor; the relative bounds where the box's lightest
 // mass is 0), a quarter of that: with W = S-bar^-1/2 B_r, S^-1 B_r = S-bar^-1/2 W (I + W^T W)^-1,
 // whose singular values s / (1 + s^2) are at most 1/2, so ||S^-1 B_r||^2 <= 1 / (4 lam).
-bool mpiIsNominal(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box);
 double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
   const Eigen::Index n = J.cols();
   int e = -1, zeros = 0;
@@ -3119,16 +3128,6 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
   } catch (const std::domain_error&) {
   }
   return kInf;
-}
-
-// M_pi over the box is M-bar's mass matrix (nominalBodies, whose enclosure affineMassForm takes)
-// exactly: no uncertainty set, or the payload its only uncertain body and the box's payload
-// mass exactly 0 (lightestMasses puts alpha_M2 there), where the payload adds m (.) = 0
-bool mpiIsNominal(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
-  if (!p.uncertain()) return true;
-  if (!p.uncertainty->onlyPayloadInBodies() || !L.np) return false;
-  const Interval mass = box(L.n + L.nv + p.uncertainty->payloadMass());
-  return mass.lo() == 0.0 && mass.hi() == 0.0;
 }
 
 double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
@@ -3317,7 +3316,6 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
                                    payloadJacobianNorm2(p, site, VecX<Interval>(box.tail(L.np))));
         const Interval mtop(box(L.n + L.nv + p.uncertainty->payloadMass()).hi());
         if (std::isfinite(sJ)) {
-          lam = tighter(lam, (Interval(m2) * mtop * Interval(std::max(sJ, 0.0))).hi());
           // and with W = M-bar^-1/2 B, M_pi^-1 B = M-bar^-1/2 W (I + W^T W)^-1, whose singular values
           // s / (1 + s^2) are at most 1/2: ||X||^2 <= lambda_max(M-bar^-1) m ||J||^2 / 4, with
           // lambda_max(M-bar^-1) <= 1 / the chain's floor at every theta, and <= alpha_M2 where the
@@ -3325,9 +3323,11 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           double inv_nominal = mpiIsNominal(p, L, lightestMasses(p, L, box)) ? m2 : kInf;
           if (L.lambda_min_floor > 0.0)
             inv_nominal = std::min(inv_nominal, (Interval(1.0) / Interval(L.lambda_min_floor)).hi());
-          if (std::isfinite(inv_nominal))
-            lam = tighter(lam, (Interval(inv_nominal) * Interval(0.25) * mtop * Interval(std::max(sJ, 0.0))).hi());
-          lam = tighter(lam, (Interval(payloadSchurFactor(p, L, box, J)) * mtop * Interval(std::max(sJ, 0.0))).hi());
+          // each factor times m ||J||^2, rounded up
+          auto timesMJ = [&](double factor) { return (Interval(factor) * mtop * Interval(std::max(sJ, 0.0))).hi(); };
+          lam = tighter(lam, timesMJ(m2));
+          if (std::isfinite(inv_nominal)) lam = tighter(lam, timesMJ((Interval(inv_nominal) * Interval(0.25)).hi()));
+          lam = tighter(lam, timesMJ(payloadSchurFactor(p, L, box, J)));
         }
       }
       if (std::isfinite(m2) && m2 > 0.0) {
