@@ -59,7 +59,9 @@ struct IAffine {
     a.g[i] = X.rad();
     return a;
   }
-  double coeff(int k) const { return k < n ? g[k] : 0.0; }
+  // (one unsigned comparison for 0 <= k < n: without it GCC 12's -Warray-bounds, in the
+  // sanitizer build, saw a negative k reach g[k] through the inlined sums)
+  double coeff(int k) const { return static_cast<unsigned>(k) < static_cast<unsigned>(n) ? g[static_cast<size_t>(k)] : 0.0; }
   // an upper bound on sum_i |g_i|: the linear part lies in [-s, s]
   double spread() const {
     double s = 0.0;
