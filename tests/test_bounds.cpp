@@ -1281,7 +1281,7 @@ TEST_CASE("alpha_M1 with a point-mass payload: Woodbury's form holds over wide p
   checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.005, 12, 59, 61, 400, 0.25, 10, 1.0, 4.0);
 }
 
-TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wide boxes and stay within 12x",
+TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wide boxes and stay within 6x",
           "[bounds][soundness]") {
   // M_pi = M-bar + B B^T (B = m^1/2 J^T) with M-bar >= 0 gives ||X|| <= (alpha_M2 m ||J||^2)^1/2,
   // the square root of the ratio bound sigma_max(M-bar - M_pi) alpha_M2 (some 10^4 on such
@@ -1289,9 +1289,10 @@ TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wi
   // the flange's axis alpha_M2 gives way to 1 / lambda_min of the Schur complement without
   // that axis (payloadSchurFactor). 0.2 rad boxes over the whole payload set: the largest upper /
   // sampled maximum was 2857 with the ratio, 34.9 with the first square-root bound alone, 18.4
-  // with both, and 9.21 since the bounds take lambda_min of M-bar (or of its complement) with
-  // the factor 1/4 of the lemma below.
-  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 10, 0.5, 12.0);
+  // with both, 9.21 since the bounds take lambda_min of M-bar (or of its complement) with the
+  // factor 1/4 of the lemma below, and 4.84 since the complement's bound is the pencil's
+  // (S-bar >= mu (I + b b^T / d^2), the lemma after it) instead of (1 + ||b||^2 / d^2) / lambda_min.
+  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 10, 0.5, 6.0);
 }
 
 TEST_CASE("the square-root bounds' lemma: ||(A + B B^T)^-1 B||^2 <= 1 / (4 lambda_min(A)), attained", "[bounds]") {
@@ -1326,6 +1327,67 @@ TEST_CASE("the square-root bounds' lemma: ||(A + B B^T)^-1 B||^2 <= 1 / (4 lambd
   B(0, 0) = 1e-2;
   const Eigen::MatrixXd X = (A + B * B.transpose()).ldlt().solve(B);
   CHECK(X.squaredNorm() * 4.0 * 1e-4 == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("the Schur form's pencil: ||M^-1 B||^2 <= 1 / (4 mu) where S-bar >= mu (I + b b^T / d^2), B's row e zero",
+          "[bounds]") {
+  // payloadSchurFactor: with M-bar = [A b; b^T d] (axis e last) and B = [B_r; 0],
+  // M^-1 B = [S^-1 B_r; -b^T S^-1 B_r / d] for M = M-bar + B B^T, S = S-bar + B_r B_r^T, so
+  // ||M^-1 B||^2 = ||P^1/2 S^-1 B_r||^2 with P = I + b b^T / d^2, and S-bar >= mu P gives at most
+  // 1 / (4 mu) (the lemma above in P^-1/2's coordinates); S >= mu_S P gives at most 1 / mu_S. mu
+  // is proved as [A - mu I, b; b^T, d^2 / (d + mu)] > 0, whose complement is S-bar - mu P. Random
+  // M-bar with eigenvalues over five decades and a weakly coupled axis e, as the PUMA's flange.
+  std::mt19937 rng(307);
+  std::normal_distribution<double> g(0.0, 1.0);
+  double worst = 0.0, worst_full = 0.0, gain = 0.0;
+  int apart = 0;
+  for (int t = 0; t < 300; ++t) {
+    const int n = 6, r = n - 1;
+    Eigen::MatrixXd Q = Eigen::MatrixXd::NullaryExpr(n, n, [&]() { return g(rng); });
+    Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Q).householderQ();
+    Eigen::VectorXd ev(n);
+    for (int i = 0; i < n; ++i) ev(i) = std::pow(10.0, -5.0 + 5.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
+    const Eigen::MatrixXd Mbar = Q * ev.asDiagonal() * Q.transpose();
+    const double scale = std::pow(10.0, -3.0 + 6.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
+    Eigen::MatrixXd B = scale * Eigen::MatrixXd::NullaryExpr(n, 3, [&]() { return g(rng); });
+    B.row(n - 1).setZero();
+    const Eigen::MatrixXd A = Mbar.topLeftCorner(r, r);
+    const Eigen::VectorXd b = Mbar.col(n - 1).head(r);
+    const double d = Mbar(n - 1, n - 1);
+    const Eigen::MatrixXd Sbar = A - b * b.transpose() / d, Br = B.topRows(r);
+    const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(r, r) + b * b.transpose() / (d * d);
+    const double mu = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(Sbar, P).eigenvalues()(0);
+    const double muS = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(Sbar + Br * Br.transpose(), P).eigenvalues()(0);
+    const Eigen::MatrixXd X = (Mbar + B * B.transpose()).ldlt().solve(B);
+    const double s = Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues()(0);
+    worst = std::max(worst, s * s * 4.0 * mu);
+    worst_full = std::max(worst_full, s * s * muS);
+    // never looser than the Cauchy-Schwarz factor (1 + ||b||^2 / d^2) / lambda_min(S-bar)
+    const double ls = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Sbar).eigenvalues()(0);
+    const double cs = (1.0 + b.squaredNorm() / (d * d)) / ls;
+    CHECK(1.0 / mu <= cs * (1.0 + 1e-9));
+    gain = std::max(gain, cs * mu);
+    // the corner: [A - mu' I, b; b^T, d^2 / (d + mu')]'s complement is S-bar - mu' P
+    const double m2 = 0.5 * mu;
+    const Eigen::MatrixXd Cmp = A - m2 * Eigen::MatrixXd::Identity(r, r) - b * b.transpose() / (d * d / (d + m2));
+    CHECK((Cmp - (Sbar - m2 * P)).norm() <= 1e-9 * (Sbar.norm() + m2 * P.norm()));
+    // and the certifier's proof (payloadSchurFactor's step, on the point matrix M-bar, axis e
+    // last): S-bar >= lam P just below mu and not just above, S-bar >= lam I likewise about
+    // lambda_min(S-bar); a pencil proof that kept the corner d would pass above mu wherever
+    // lambda_min(S-bar) > mu
+    CHECK(testing::schurComplementAbove(Mbar, n - 1, 0.99 * mu, true));
+    CHECK_FALSE(testing::schurComplementAbove(Mbar, n - 1, 1.01 * mu, true));
+    CHECK(testing::schurComplementAbove(Mbar, n - 1, 0.99 * ls, false));
+    CHECK_FALSE(testing::schurComplementAbove(Mbar, n - 1, 1.01 * ls, false));
+    apart += ls > 1.02 * mu;
+  }
+  CHECK(apart > 100);  // cases where the two proofs differ
+  INFO("largest ||M^-1 B||^2 4 mu: " << worst << ", with S's own pencil ||M^-1 B||^2 mu_S: " << worst_full
+                                     << ", largest gain over the Cauchy-Schwarz factor " << gain);
+  CHECK(worst <= 1.0 + 1e-9);
+  CHECK(worst_full <= 1.0 + 1e-9);
+  CHECK(worst >= 0.5);  // the random cases come near the bound
+  CHECK(gain > 2.0);    // and the pencil is much tighter than the old factor on some of them
 }
 
 TEST_CASE("the global lambda_min bound holds at every configuration and is exact for parallel axes without mass",

@@ -3051,6 +3051,53 @@ bool mpiIsNominal(const BoundsProblem& p, const VariableLayout& L, const VecX<In
   return mass.lo() == 0.0 && mass.hi() == 0.0;
 }
 
+// With M = [A b; b^T d] over a box (axis e last in the notation; Mc at the centre, Mbox over the
+// box, D its derivatives along the offsets T, dbox M_ee's enclosure, > 0) and S = A - b b^T / d:
+// proves S - lam I > 0 (pencil false: M - lam diag(1_r, 0) > 0, Schur) or S - lam P > 0 with
+// P = I + b b^T / d^2 (pencil true: the corner d replaced by d^2 / (d + lam), whose complement
+// A - lam I - b b^T (d + lam) / d^2 is S - lam P), with alpha_M2's relative bounds, first then
+// second order. d^2 / (d + lam) increases with d > 0, and its slope is 1 - lam^2 / (d + lam)^2
+// times d's.
+bool schurComplementAbove(const IMatrix& Mc, const IMatrix& Mbox, const std::vector<IMatrix>& D, const VecX<Interval>& T,
+                          Eigen::Index e, const Interval& dbox, double lam, bool pencil) {
+  IMatrix Ms = Mc, Mb = Mbox;
+  std::vector<IMatrix> Ds = D;
+  for (Eigen::Index a = 0; a < Mc.rows(); ++a)
+    if (a != e) {
+      Ms(a, a) -= Interval(lam);
+      Mb(a, a) -= Interval(lam);
+    }
+  if (pencil) {
+    if (!(Mc(e, e).lo() > 0.0) || !(dbox.lo() > 0.0)) return false;
+    const Interval li(lam);
+    auto corner = [&](const Interval& X) {  // d^2 / (d + lam) over X > 0: at its ends
+      const Interval lo(X.lo()), hi(X.hi());
+      return Interval((sqr(lo) / (lo + li)).lo(), (sqr(hi) / (hi + li)).hi());
+    };
+    Ms(e, e) = corner(Mc(e, e));
+    Mb(e, e) = corner(dbox);
+    const Interval slope = Interval(1.0) - sqr(li / (dbox + li));
+    for (IMatrix& X : Ds) X(e, e) = slope * X(e, e);
+  }
+  double lmin = lambdaMinRelative(Ms, Mb, Ds, T);
+  if (!(lmin > 0.0)) {
+    try {
+      lmin = lambdaMinRelativeSecondOrder(Ms, Ds, T);
+    } catch (const std::domain_error&) {
+    }
+  }
+  return lmin > 0.0;
+}
+
+}  // namespace
+bool testing::schurComplementAbove(const Eigen::MatrixXd& M, Eigen::Index e, double lam, bool pencil) {
+  IMatrix Mi(M.rows(), M.cols());
+  for (Eigen::Index a = 0; a < M.rows(); ++a)
+    for (Eigen::Index b = 0; b < M.cols(); ++b) Mi(a, b) = Interval(M(a, b));
+  return cstab::schurComplementAbove(Mi, Mi, {}, VecX<Interval>(0), e, Mi(e, e), lam, pencil);
+}
+namespace {
+
 // The square-root bound of alpha_M1 (upperCore) with alpha_M2 = lambda_max(M_pi^-1) replaced,
 // where the payload's Jacobian J has one column e exactly 0 over the box (the PUMA's flange
 // axis, with the payload on it): then B = m^1/2 J^T has row e zero, and with r the other rows,
@@ -3107,23 +3154,27 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     // complement is monotone): a bound on boxes of any width, the relative ones below on narrow boxes
     const double floored = L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor, true) : kInf;
     const bool light_is_nominal = mpiIsNominal(p, L, light);  // then the relative bounds prove S-bar >= lam
-    if (!(lc > 0.0)) return floored;
-    for (double frac : {0.8, 0.4}) {
-      const double lam = frac * lc;
-      IMatrix Ms = Mc, Mb = Mbox;
-      for (Eigen::Index a : r) {
-        Ms(a, a) -= Interval(lam);
-        Mb(a, a) -= Interval(lam);
-      }
-      double lmin = lambdaMinRelative(Ms, Mb, DM, ct.T);
-      if (!(lmin > 0.0)) {
-        try {
-          lmin = lambdaMinRelativeSecondOrder(Ms, DM, ct.T);
-        } catch (const std::domain_error&) {
-        }
-      }
-      if (lmin > 0.0) return std::min(floored, factor(lam, light_is_nominal));
+    auto proves = [&](double lam, bool pencil) { return schurComplementAbove(Mc, Mbox, DM, ct.T, e, d, lam, pencil); };
+    // The pencil: ||M_pi^-1 B||^2 = ||P^1/2 S^-1 B_r||^2, and where S >= mu P (P^-1/2 S P^-1/2 >=
+    // mu I) this is at most 1 / mu (S >= B_r B_r^T, as above, in P^-1/2's coordinates), a quarter
+    // of it where S-bar >= mu P. mu >= lambda_min(S) / (1 + ||b||^2 / d^2) always, and where b
+    // misses the complement's weakest direction (the PUMA's wrist) mu is about lambda_min(S):
+    // twice to three times smaller a factor than (1 + ||b||^2 / d^2) / lam. mu from the centre's
+    // pencil in floating point, proved at a fraction of it; the corner needs d > 0 at the centre.
+    if (Mc(e, e).lo() > 0.0) {
+      Eigen::VectorXd bc(n - 1);
+      for (Eigen::Index a = 0; a < n - 1; ++a) bc(a) = Mm(r[a], e);
+      const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n - 1, n - 1) + bc * bc.transpose() / square(Mm(e, e));
+      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(Sc, P, Eigen::EigenvaluesOnly);
+      const double mu = ges.info() == Eigen::Success ? ges.eigenvalues()(0) : 0.0;
+      if (mu > 0.0 && std::isfinite(mu))
+        for (double frac : {0.8, 0.4})
+          if (proves(frac * mu, true))
+            return std::min(floored, (Interval(1.0) / Interval(frac * mu) * Interval(light_is_nominal ? 0.25 : 1.0)).hi());
     }
+    if (!(lc > 0.0)) return floored;
+    for (double frac : {0.8, 0.4})
+      if (proves(frac * lc, false)) return std::min(floored, factor(frac * lc, light_is_nominal));
     return floored;
   } catch (const std::domain_error&) {
   }

@@ -65,6 +65,9 @@ MatX<IAffine> massMatrixAffine(const RobotModel& m, const VecX<IAffine>& q);
 // the same CRBA over interval duals (alpha_M's mean-value form where the affine one's remainder
 // dominates)
 MatX<IDual> massMatrixDual(const RobotModel& m, const VecX<IDual>& q);
+// alpha_M1's Schur form (payloadSchurFactor) on one point matrix M = [A b; b^T d] (axis e): is
+// S = A - b b^T / d proved above lam I (pencil false) or above lam (I + b b^T / d^2) (pencil true)?
+bool schurComplementAbove(const Eigen::MatrixXd& M, Eigen::Index e, double lam, bool pencil);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
