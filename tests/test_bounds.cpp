@@ -1293,6 +1293,9 @@ TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wi
   // factor 1/4 of the lemma below, and 4.84 since the complement's bound is the pencil's
   // (S-bar >= mu (I + b b^T / d^2), the lemma after it) instead of (1 + ||b||^2 / d^2) / lambda_min.
   checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 10, 0.5, 6.0);
+  // mass ranges half as wide, mostly above 0: M-bar's Schur form (with the quarter) holds for
+  // every mass of the box; 32.7 without it, 4.67 with it
+  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.25, 10, 0.5, 6.0);
 }
 
 TEST_CASE("the square-root bounds' lemma: ||(A + B B^T)^-1 B||^2 <= 1 / (4 lambda_min(A)), attained", "[bounds]") {

@@ -3379,6 +3379,15 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           lam = tighter(lam, timesMJ(m2));
           if (std::isfinite(inv_nominal)) lam = tighter(lam, timesMJ((Interval(inv_nominal) * Interval(0.25)).hi()));
           lam = tighter(lam, timesMJ(payloadSchurFactor(p, L, box, J)));
+          // and M-bar's Schur form, where the box's lightest mass is above 0: b and d are M-bar's at
+          // every mass and S = S-bar + B_r B_r^T, so S-bar's bound holds for all of them, with the
+          // quarter (without it, the heavier half of a split mass range was bounded some 7 times
+          // above the whole range's on the PUMA's wide boxes, and a mass split gained nothing)
+          if (!mpiIsNominal(p, L, lightestMasses(p, L, box))) {
+            VecX<Interval> bare = box;
+            bare(L.n + L.nv + p.uncertainty->payloadMass()) = Interval(0.0);
+            if (mpiIsNominal(p, L, lightestMasses(p, L, bare))) lam = tighter(lam, timesMJ(payloadSchurFactor(p, L, bare, J)));
+          }
         }
       }
       if (std::isfinite(m2) && m2 > 0.0) {
