@@ -3371,7 +3371,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           // s / (1 + s^2) are at most 1/2: ||X||^2 <= lambda_max(M-bar^-1) m ||J||^2 / 4, with
           // lambda_max(M-bar^-1) <= 1 / the chain's floor at every theta, and <= alpha_M2 where the
           // box's lightest mass is 0 (M_pi there is M-bar)
-          double inv_nominal = mpiIsNominal(p, L, lightestMasses(p, L, box)) ? m2 : kInf;
+          const bool light_nominal = mpiIsNominal(p, L, lightestMasses(p, L, box));
+          double inv_nominal = light_nominal ? m2 : kInf;
           if (L.lambda_min_floor > 0.0)
             inv_nominal = std::min(inv_nominal, (Interval(1.0) / Interval(L.lambda_min_floor)).hi());
           // each factor times m ||J||^2, rounded up
@@ -3383,7 +3384,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           // every mass and S = S-bar + B_r B_r^T, so S-bar's bound holds for all of them, with the
           // quarter (without it, the heavier half of a split mass range was bounded some 7 times
           // above the whole range's on the PUMA's wide boxes, and a mass split gained nothing)
-          if (!mpiIsNominal(p, L, lightestMasses(p, L, box))) {
+          if (!light_nominal) {
             VecX<Interval> bare = box;
             bare(L.n + L.nv + p.uncertainty->payloadMass()) = Interval(0.0);
             if (mpiIsNominal(p, L, lightestMasses(p, L, bare))) lam = tighter(lam, timesMJ(payloadSchurFactor(p, L, bare, J)));
