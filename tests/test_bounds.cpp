@@ -1298,6 +1298,24 @@ TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wi
   checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.25, 10, 0.5, 6.0);
 }
 
+// The square-root lemmas' random cases: A (n x n) = Q diag(ev) Q^T with Q orthogonal and
+// eigenvalues ev over five decades, and B (n x 3) at a scale from 1e-3 to 1e3.
+struct LemmaCase {
+  Eigen::MatrixXd A, B;
+  Eigen::VectorXd ev;
+};
+static LemmaCase randomLemmaCase(std::mt19937& rng, std::normal_distribution<double>& g, int n) {
+  Eigen::MatrixXd Q = Eigen::MatrixXd::NullaryExpr(n, n, [&]() { return g(rng); });
+  Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Q).householderQ();
+  LemmaCase c;
+  c.ev.resize(n);
+  for (int i = 0; i < n; ++i) c.ev(i) = std::pow(10.0, -5.0 + 5.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
+  c.A = Q * c.ev.asDiagonal() * Q.transpose();
+  const double scale = std::pow(10.0, -3.0 + 6.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
+  c.B = scale * Eigen::MatrixXd::NullaryExpr(n, 3, [&]() { return g(rng); });
+  return c;
+}
+
 TEST_CASE("the square-root bounds' lemma: ||(A + B B^T)^-1 B||^2 <= 1 / (4 lambda_min(A)), attained", "[bounds]") {
   // With W = A^-1/2 B, (A + B B^T)^-1 B = A^-1/2 W (I + W^T W)^-1, whose singular values are
   // s / (1 + s^2) <= 1/2 (payloadSchurFactor, alpha_M1's square-root bound). Random A with
@@ -1307,18 +1325,11 @@ TEST_CASE("the square-root bounds' lemma: ||(A + B B^T)^-1 B||^2 <= 1 / (4 lambd
   std::normal_distribution<double> g(0.0, 1.0);
   double worst = 0.0;
   for (int t = 0; t < 300; ++t) {
-    const int n = 6;
-    Eigen::MatrixXd Q = Eigen::MatrixXd::NullaryExpr(n, n, [&]() { return g(rng); });
-    Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Q).householderQ();
-    Eigen::VectorXd ev(n);
-    for (int i = 0; i < n; ++i) ev(i) = std::pow(10.0, -5.0 + 5.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
-    const Eigen::MatrixXd A = Q * ev.asDiagonal() * Q.transpose();
-    const double scale = std::pow(10.0, -3.0 + 6.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
-    const Eigen::MatrixXd B = scale * Eigen::MatrixXd::NullaryExpr(n, 3, [&]() { return g(rng); });
-    const Eigen::MatrixXd Mp = A + B * B.transpose();
-    const Eigen::MatrixXd X = Mp.ldlt().solve(B);
+    const LemmaCase c = randomLemmaCase(rng, g, 6);
+    const Eigen::MatrixXd Mp = c.A + c.B * c.B.transpose();
+    const Eigen::MatrixXd X = Mp.ldlt().solve(c.B);
     const double s2 = Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues()(0);
-    const double r = s2 * s2 * 4.0 * ev.minCoeff();
+    const double r = s2 * s2 * 4.0 * c.ev.minCoeff();
     worst = std::max(worst, r);
   }
   INFO("largest ||(A + B B^T)^-1 B||^2 4 lambda_min(A): " << worst);
@@ -1339,20 +1350,16 @@ TEST_CASE("the Schur form's pencil: ||M^-1 B||^2 <= 1 / (4 mu) where S-bar >= mu
   // ||M^-1 B||^2 = ||P^1/2 S^-1 B_r||^2 with P = I + b b^T / d^2, and S-bar >= mu P gives at most
   // 1 / (4 mu) (the lemma above in P^-1/2's coordinates); S >= mu_S P gives at most 1 / mu_S. mu
   // is proved as [A - mu I, b; b^T, d^2 / (d + mu)] > 0, whose complement is S-bar - mu P. Random
-  // M-bar with eigenvalues over five decades and a weakly coupled axis e, as the PUMA's flange.
+  // M-bar with eigenvalues over five decades (randomLemmaCase), axis e the last.
   std::mt19937 rng(307);
   std::normal_distribution<double> g(0.0, 1.0);
   double worst = 0.0, worst_full = 0.0, gain = 0.0;
   int apart = 0;
   for (int t = 0; t < 300; ++t) {
     const int n = 6, r = n - 1;
-    Eigen::MatrixXd Q = Eigen::MatrixXd::NullaryExpr(n, n, [&]() { return g(rng); });
-    Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Q).householderQ();
-    Eigen::VectorXd ev(n);
-    for (int i = 0; i < n; ++i) ev(i) = std::pow(10.0, -5.0 + 5.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
-    const Eigen::MatrixXd Mbar = Q * ev.asDiagonal() * Q.transpose();
-    const double scale = std::pow(10.0, -3.0 + 6.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
-    Eigen::MatrixXd B = scale * Eigen::MatrixXd::NullaryExpr(n, 3, [&]() { return g(rng); });
+    LemmaCase c = randomLemmaCase(rng, g, n);
+    const Eigen::MatrixXd& Mbar = c.A;
+    Eigen::MatrixXd& B = c.B;
     B.row(n - 1).setZero();
     const Eigen::MatrixXd A = Mbar.topLeftCorner(r, r);
     const Eigen::VectorXd b = Mbar.col(n - 1).head(r);

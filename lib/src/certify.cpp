@@ -3365,7 +3365,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         const IMatrix J = payloadJacobian<Interval>(p, site, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
         const double sJ = std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
                                    payloadJacobianNorm2(p, site, VecX<Interval>(box.tail(L.np))));
-        const Interval mtop(box(L.n + L.nv + p.uncertainty->payloadMass()).hi());
+        const int im = L.n + L.nv + p.uncertainty->payloadMass();
+        const Interval mtop(box(im).hi());
         if (std::isfinite(sJ)) {
           // and with W = M-bar^-1/2 B, M_pi^-1 B = M-bar^-1/2 W (I + W^T W)^-1, whose singular values
           // s / (1 + s^2) are at most 1/2: ||X||^2 <= lambda_max(M-bar^-1) m ||J||^2 / 4, with
@@ -3386,7 +3387,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           // above the whole range's on the PUMA's wide boxes, and a mass split gained nothing)
           if (!light_nominal) {
             VecX<Interval> bare = box;
-            bare(L.n + L.nv + p.uncertainty->payloadMass()) = Interval(0.0);
+            bare(im) = Interval(0.0);
             if (mpiIsNominal(p, L, lightestMasses(p, L, bare))) lam = tighter(lam, timesMJ(payloadSchurFactor(p, L, bare, J)));
           }
         }
