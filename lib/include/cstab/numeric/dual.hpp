@@ -16,16 +16,28 @@
 
 #include "cstab/numeric/interval.hpp"
 
-#include <array>
 
 namespace cstab {
 
 constexpr int kMaxDual = 16;
 
+// The derivative slots. Only the first n of an IDual are live and read (deriv() and every loop
+// stop at n; code that writes a slot past n first raises n and sets the slots below), so the
+// rest are left unset rather than zeroed on every construction (2-7 % of enclosure_cost's time
+// per box on the PUMA's and the Panda's mass-matrix quantities).
+struct DerivSlots {
+  DerivSlots() {}  // NOLINT: leaves the slots unset on purpose
+  Interval& operator[](int k) { return s[k]; }
+  const Interval& operator[](int k) const { return s[k]; }
+  union {
+    Interval s[kMaxDual];
+  };
+};
+
 struct IDual {
   Interval v;
-  std::array<Interval, kMaxDual> d;
-  int n = 0;  //!< number of live derivative slots (the rest are zero)
+  DerivSlots d;
+  int n = 0;  //!< number of live derivative slots (the rest are unset; read as zero)
 
   IDual() : v(0.0) {}
   IDual(double x) : v(x) {}                  // NOLINT: constants have zero derivatives
