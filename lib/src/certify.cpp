@@ -3402,6 +3402,19 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   }
   if (std::isnan(lam)) lam = kInf;
   if (k == QuantityKind::BetaKin) lam = std::min(lam, L.x_norm2_over_w);  // over the box's part in W
+  // alpha_M2 where M's own enclosures proved no lambda_min > 0: the smears that chose the split
+  // are of a bound that failed, and such a box settles only once about every angle is narrower
+  // (the Panda's wide boxes, docs/bounds.md): split the widest side (-1) rather than one angle again
+  if (k == QuantityKind::AlphaM2 && split_dim && !(lam < 0.0)) {
+    double w = -1.0;
+    for (int i = 0; i < L.n; ++i) {
+      const bool fixed = box(i).lo() == box(i).hi() || (L.drop_first && i == 0) || (L.drop_last && i == L.n - 1);
+      if (!fixed && box(i).width() > w) {
+        w = box(i).width();
+        *split_dim = i;
+      }
+    }
+  }
   if (k == QuantityKind::AlphaM2 && L.lambda_min_floor > 0.0) lam = tighter(lam, -L.lambda_min_floor);  // any box
   // lambda_min(M_pi) >= lambda_min(M-bar) >= lambda_min(K), where M's own bound and the floor are
   // unsettled and more than 1.25 times the centre's value: K is below M, so only a loose bound of
