@@ -1207,12 +1207,16 @@ struct DualSlots {
   int count = 0;
   Interval deriv(const IDual& x, int i) const { return slot[i] < 0 ? Interval(0.0) : x.deriv(slot[i]); }
 };
+// A variable of the box that the quantity's enclosure treats as a constant: fixed in the box, or
+// an angle the quantity does not depend on (theta_1, theta_n of VariableLayout).
+bool constantIn(const VariableLayout& L, const VecX<Interval>& box, int i) {
+  return box(i).lo() == box(i).hi() || (L.drop_first && i == 0) || (L.drop_last && i == L.n - 1);
+}
 DualSlots dualSlots(const VariableLayout& L, const VecX<Interval>& box, bool all = false) {
   DualSlots S;
   S.slot.assign(box.size(), -1);
   for (int i = 0; i < static_cast<int>(box.size()); ++i) {
-    const bool fixed = box(i).lo() == box(i).hi() || (L.drop_first && i == 0) || (L.drop_last && i == L.n - 1);
-    if (all || !fixed) S.slot[i] = S.count++;
+    if (all || !constantIn(L, box, i)) S.slot[i] = S.count++;
   }
   return S;
 }
@@ -3404,12 +3408,13 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   if (k == QuantityKind::BetaKin) lam = std::min(lam, L.x_norm2_over_w);  // over the box's part in W
   // alpha_M2 where M's own enclosures proved no lambda_min > 0: the smears that chose the split
   // are of a bound that failed, and such a box settles only once about every angle is narrower
-  // (the Panda's wide boxes, docs/bounds.md): split the widest side (-1) rather than one angle again
+  // (the Panda's wide boxes, docs/bounds.md): split the widest free angle rather than one angle
+  // again (the heap's widest side, -1, which takes the parameters too, did less: 338.96 against
+  // 336.41 on the Panda in 300 s)
   if (k == QuantityKind::AlphaM2 && split_dim && !(lam < 0.0)) {
     double w = -1.0;
     for (int i = 0; i < L.n; ++i) {
-      const bool fixed = box(i).lo() == box(i).hi() || (L.drop_first && i == 0) || (L.drop_last && i == L.n - 1);
-      if (!fixed && box(i).width() > w) {
+      if (!constantIn(L, box, i) && box(i).width() > w) {
         w = box(i).width();
         *split_dim = i;
       }
