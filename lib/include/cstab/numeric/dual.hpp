@@ -16,7 +16,6 @@
 
 #include "cstab/numeric/interval.hpp"
 
-
 namespace cstab {
 
 constexpr int kMaxDual = 16;
