@@ -3371,7 +3371,10 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
                                    payloadJacobianNorm2(p, site, VecX<Interval>(box.tail(L.np))));
         const int im = L.n + L.nv + p.uncertainty->payloadMass();
         const Interval mtop(box(im).hi());
-        if (std::isfinite(sJ)) {
+        // m ||J||^2 = sigma_max(M_pi - M-bar) <= smax, M's own enclosure in local frames: on the
+        // PUMA's boxes wide in the wrist's angles a third of mtop times J J^T's bound (a probe)
+        const double mJ2 = std::min((mtop * Interval(std::max(sJ, 0.0))).hi(), std::isfinite(smax) ? smax : kInf);
+        if (std::isfinite(mJ2)) {
           // and with W = M-bar^-1/2 B, M_pi^-1 B = M-bar^-1/2 W (I + W^T W)^-1, whose singular values
           // s / (1 + s^2) are at most 1/2: ||X||^2 <= lambda_max(M-bar^-1) m ||J||^2 / 4, with
           // lambda_max(M-bar^-1) <= 1 / the chain's floor at every theta, and <= alpha_M2 where the
@@ -3381,7 +3384,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           if (L.lambda_min_floor > 0.0)
             inv_nominal = std::min(inv_nominal, (Interval(1.0) / Interval(L.lambda_min_floor)).hi());
           // each factor times m ||J||^2, rounded up
-          auto timesMJ = [&](double factor) { return (Interval(factor) * mtop * Interval(std::max(sJ, 0.0))).hi(); };
+          auto timesMJ = [&](double factor) { return (Interval(factor) * Interval(mJ2)).hi(); };
           lam = tighter(lam, timesMJ(m2));
           if (std::isfinite(inv_nominal)) lam = tighter(lam, timesMJ((Interval(inv_nominal) * Interval(0.25)).hi()));
           lam = tighter(lam, timesMJ(payloadSchurFactor(p, L, box, J)));
