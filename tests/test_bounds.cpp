@@ -1281,7 +1281,7 @@ TEST_CASE("alpha_M1 with a point-mass payload: Woodbury's form holds over wide p
   checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.005, 12, 59, 61, 400, 0.25, 10, 1.0, 4.0);
 }
 
-TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wide boxes and stay within 4x",
+TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wide boxes and stay within 3x",
           "[bounds][soundness]") {
   // M_pi = M-bar + B B^T (B = m^1/2 J^T) with M-bar >= 0 gives ||X|| <= (alpha_M2 m ||J||^2)^1/2,
   // the square root of the ratio bound sigma_max(M-bar - M_pi) alpha_M2 (some 10^4 on such
@@ -1292,11 +1292,13 @@ TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wi
   // with both, 9.21 since the bounds take lambda_min of M-bar (or of its complement) with the
   // factor 1/4 of the lemma below, and 4.84 since the complement's bound is the pencil's
   // (S-bar >= mu (I + b b^T / d^2), the lemma after it) instead of (1 + ||b||^2 / d^2) / lambda_min;
-  // 3.22 since m ||J||^2 takes sigma_max(M_pi - M-bar)'s bound where J J^T's is larger.
-  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 10, 0.5, 4.0);
+  // 3.22 since m ||J||^2 takes sigma_max(M_pi - M-bar)'s bound where J J^T's is larger, 2.28 since
+  // also the bound from M_pi - M-bar's affine form.
+  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.0, 10, 0.5, 3.0);
   // mass ranges half as wide, mostly above 0: M-bar's Schur form (with the quarter) holds for
-  // every mass of the box; 32.7 without it, 4.67 with it, 3.31 with sigma_max(M_pi - M-bar)
-  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.25, 10, 0.5, 4.0);
+  // every mass of the box; 32.7 without it, 4.67 with it, 3.31 with sigma_max(M_pi - M-bar),
+  // 2.70 with its affine form
+  checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.25, 10, 0.5, 3.0);
 }
 
 // The square-root lemmas' random cases: A (n x n) = Q diag(ev) Q^T with Q orthogonal and

@@ -1297,7 +1297,9 @@ MatX<IDual> testing::massMatrixDual(const RobotModel& m, const VecX<IDual>& q) {
   return cstab::massMatrixLean(m, jointSteps(m, q, 1), nominalBodies<IDual>(m));
 }
 namespace {
-AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+// M-bar over the box in affine form; with payload_delta, M_pi - M-bar at the box's parameters
+AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box,
+                            bool payload_delta = false) {
   const DualSlots S = dualSlots(L, box);
   if (S.count > kMaxDual) throw std::logic_error("affineMassForm: more than kMaxDual free variables");
   const int N = static_cast<int>(box.size());
@@ -1307,7 +1309,18 @@ AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, con
   VecX<IAffine> q = z.head(L.n);
   zeroInvariantAngles(L, q);
   const std::vector<RelFrame<IAffine>> step = jointSteps(m, q, 1);
-  const MatX<IAffine> G = massMatrixLean(m, step, nominalBodies<IAffine>(m));
+  std::vector<BodyParams<IAffine>> bodies = nominalBodies<IAffine>(m);
+  if (payload_delta) {  // M_pi - M-bar: the payload's point mass alone, on its site's body (L.payload)
+    const PayloadSite& site = L.payload;
+    const int o = L.n + L.nv + p.uncertainty->payloadMass();
+    const IAffine mp = z(o);
+    const Vec3<IAffine> cp(z(o + 1), z(o + 2), z(o + 3));
+    const Mat3<IAffine> Cp = detail::skew(cp);
+    const BodyParams<IAffine> point{mp, cp * mp, Mat3<IAffine>(-(detail::mul(Cp, Cp) * mp))};
+    for (BodyParams<IAffine>& b : bodies) b = {IAffine(0.0), Vec3<IAffine>::Constant(IAffine(0.0)), Mat3<IAffine>::Constant(IAffine(0.0))};
+    bodies[static_cast<size_t>(site.body)] = transformParams(point, detail::cast3<IAffine>(site.R), detail::cast3<IAffine>(site.p));
+  }
+  const MatX<IAffine> G = massMatrixLean(m, step, bodies);
   const Eigen::Index n = G.rows();
   AffineMatrix out{IMatrix(n, n), std::vector<IMatrix>(N, IMatrix::Constant(n, n, Interval(0.0))), VecX<Interval>(N)};
   for (int i = 0; i < N; ++i) out.U(i) = S.slot[i] < 0 ? Interval(0.0) : Interval(-1.0, 1.0);
@@ -3374,7 +3387,9 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         // m ||J||^2 = sigma_max(M_pi - M-bar) <= smax, M's own enclosure in local frames: on the
         // PUMA's boxes wide in the wrist's angles a third of mtop times J J^T's bound (a probe)
         const double mJ2 = std::min((mtop * Interval(std::max(sJ, 0.0))).hi(), std::isfinite(smax) ? smax : kInf);
-        if (std::isfinite(mJ2)) {
+        // every bound below is a factor times m ||J||^2: the smallest factor, then the product
+        double factor = m2;
+        {
           // and with W = M-bar^-1/2 B, M_pi^-1 B = M-bar^-1/2 W (I + W^T W)^-1, whose singular values
           // s / (1 + s^2) are at most 1/2: ||X||^2 <= lambda_max(M-bar^-1) m ||J||^2 / 4, with
           // lambda_max(M-bar^-1) <= 1 / the chain's floor at every theta, and <= alpha_M2 where the
@@ -3383,11 +3398,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           double inv_nominal = light_nominal ? m2 : kInf;
           if (L.lambda_min_floor > 0.0)
             inv_nominal = std::min(inv_nominal, (Interval(1.0) / Interval(L.lambda_min_floor)).hi());
-          // each factor times m ||J||^2, rounded up
-          auto timesMJ = [&](double factor) { return (Interval(factor) * Interval(mJ2)).hi(); };
-          lam = tighter(lam, timesMJ(m2));
-          if (std::isfinite(inv_nominal)) lam = tighter(lam, timesMJ((Interval(inv_nominal) * Interval(0.25)).hi()));
-          lam = tighter(lam, timesMJ(payloadSchurFactor(p, L, box, J)));
+          if (std::isfinite(inv_nominal)) factor = tighter(factor, (Interval(inv_nominal) * Interval(0.25)).hi());
+          factor = tighter(factor, payloadSchurFactor(p, L, box, J));
           // and M-bar's Schur form, where the box's lightest mass is above 0: b and d are M-bar's at
           // every mass and S = S-bar + B_r B_r^T, so S-bar's bound holds for all of them, with the
           // quarter (without it, the heavier half of a split mass range was bounded some 7 times
@@ -3395,7 +3407,26 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           if (!light_nominal) {
             VecX<Interval> bare = box;
             bare(im) = Interval(0.0);
-            if (mpiIsNominal(p, L, lightestMasses(p, L, bare))) lam = tighter(lam, timesMJ(payloadSchurFactor(p, L, bare, J)));
+            if (mpiIsNominal(p, L, lightestMasses(p, L, bare))) factor = tighter(factor, payloadSchurFactor(p, L, bare, J));
+          }
+        }
+        auto timesMJ = [&](double m_j2) { return (Interval(factor) * Interval(m_j2)).hi(); };  // rounded up
+        if (std::isfinite(mJ2)) lam = tighter(lam, timesMJ(mJ2));
+        VecX<Interval> top = box;
+        top(im) = mtop;
+        if (!(phiUpper(phiOf(k), lam) <= enough) && std::isfinite(factor) && dualSlots(L, top).count <= kMaxDual) {
+          // not settled: lambda_max(M_pi - M-bar) at the top mass (m J^T J grows with m) from its
+          // affine form over the box's angles and centre of mass, as alpha_M bounds M-bar's; on
+          // the PUMA's top boxes (0.6 rad in theta_4) 0.656 against sigmaMaxDeltaM's 0.783 and
+          // the sampled 0.653, but 3.9 against 1.70 on the Panda's, some 1.4 rad wide
+          try {
+            const AffineMatrix A = affineMassForm(p, L, top, /*payload_delta=*/true);
+            IMatrix Gbox = A.Gc;
+            for (int i = 0; i < L.size(); ++i)
+              if (!isZero(A.U(i))) Gbox += A.D[i] * A.U(i);
+            const double range = symmetricEigenvalueBounds(Gbox).max_upper;
+            lam = tighter(lam, timesMJ(tighter(range, lambdaMaxSecondOrder(A.Gc, A.D, A.U))));
+          } catch (const std::domain_error&) {
           }
         }
       }
