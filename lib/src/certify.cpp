@@ -3253,10 +3253,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
       // matrix's affine form").
       const AffineMatrix A = affineMassForm(p, L, box);
       const Eigen::Index n = A.Gc.rows();
-      IMatrix Gbox = A.Gc;
-      for (int i = 0; i < N; ++i)
-        if (!isZero(A.U(i))) Gbox += A.D[i] * A.U(i);
-      lam = symmetricEigenvalueBounds(Gbox).max_upper;
+      lam = symmetricEigenvalueBounds(meanValueForm(A.Gc, A.D, A.U)).max_upper;  // the form's range
       if (!(phiUpper(phiOf(k), lam) <= enough)) lam = tighter(lam, lambdaMaxSecondOrder(A.Gc, A.D, A.U));
       if (split_dim && !(phiUpper(phiOf(k), lam) <= enough)) {
         // not settled: split along the largest slope at the centre (D_i, the slope times the
@@ -3421,10 +3418,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           // the sampled 0.653, but 3.9 against 1.70 on the Panda's, some 1.4 rad wide
           try {
             const AffineMatrix A = affineMassForm(p, L, top, /*payload_delta=*/true);
-            IMatrix Gbox = A.Gc;
-            for (int i = 0; i < L.size(); ++i)
-              if (!isZero(A.U(i))) Gbox += A.D[i] * A.U(i);
-            const double range = symmetricEigenvalueBounds(Gbox).max_upper;
+            const double range = symmetricEigenvalueBounds(meanValueForm(A.Gc, A.D, A.U)).max_upper;
             lam = tighter(lam, timesMJ(tighter(range, lambdaMaxSecondOrder(A.Gc, A.D, A.U))));
           } catch (const std::domain_error&) {
           }
