@@ -1312,11 +1312,7 @@ AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, con
   std::vector<BodyParams<IAffine>> bodies = nominalBodies<IAffine>(m);
   if (payload_delta) {  // M_pi - M-bar: the payload's point mass alone, on its site's body (L.payload)
     const PayloadSite& site = L.payload;
-    const int o = L.n + L.nv + p.uncertainty->payloadMass();
-    const IAffine mp = z(o);
-    const Vec3<IAffine> cp(z(o + 1), z(o + 2), z(o + 3));
-    const Mat3<IAffine> Cp = detail::skew(cp);
-    const BodyParams<IAffine> point{mp, cp * mp, Mat3<IAffine>(-(detail::mul(Cp, Cp) * mp))};
+    const BodyParams<IAffine> point = p.uncertainty->payloadPoint(VecX<IAffine>(z.tail(L.np)));
     for (BodyParams<IAffine>& b : bodies) b = {IAffine(0.0), Vec3<IAffine>::Constant(IAffine(0.0)), Mat3<IAffine>::Constant(IAffine(0.0))};
     bodies[static_cast<size_t>(site.body)] = transformParams(point, detail::cast3<IAffine>(site.R), detail::cast3<IAffine>(site.p));
   }

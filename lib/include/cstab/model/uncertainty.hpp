@@ -107,6 +107,9 @@ class UncertainModel {
   }
 
   template <class S> std::vector<BodyParams<S>> bodies(const RobotModel& m, const VecX<S>& pi) const;
+  // The payload's point mass (mass pi(payloadMass()) at its centre of mass) in its link's frame;
+  // bodies() adds it to the link's joint body. Requires a payload.
+  template <class S> BodyParams<S> payloadPoint(const VecX<S>& pi) const;
   // b theta_dot + f_c sign(theta_dot); with `sign` (one entry per joint) the Coulomb term uses
   // sign[j] instead of sign(theta_dot_j): a branch of the law, for enclosures that take every
   // branch in turn (a smooth function on each) instead of the hull.
@@ -163,6 +166,13 @@ template <class S> BodyParams<S> UncertainModel::linkParams(const LinkPart& part
   return {m, c * m, Mat3<S>(Ic - detail::mul(C, C) * m)};
 }
 
+template <class S> BodyParams<S> UncertainModel::payloadPoint(const VecX<S>& pi) const {
+  const S mp = pi(payload_);
+  const Vec3<S> cp(pi(payload_ + 1), pi(payload_ + 2), pi(payload_ + 3));
+  const Mat3<S> Cp = detail::skew(cp);
+  return {mp, cp * mp, Mat3<S>(-(detail::mul(Cp, Cp) * mp))};
+}
+
 template <class S> std::vector<BodyParams<S>> UncertainModel::bodies(const RobotModel& m, const VecX<S>& pi) const {
   std::vector<BodyParams<S>> out;
   for (const ChainJoint& j : m.joints) {
@@ -172,13 +182,7 @@ template <class S> std::vector<BodyParams<S>> UncertainModel::bodies(const Robot
       const Mat3<S> R = detail::cast3<S>(part.R);
       const Vec3<S> p = detail::cast3<S>(part.p);
       b = addParams(b, transformParams(linkParams(part, pi), R, p));
-      if (payload_ >= 0 && part.link == payload_link_) {
-        const S mp = pi(payload_);
-        const Vec3<S> cp(pi(payload_ + 1), pi(payload_ + 2), pi(payload_ + 3));
-        const Mat3<S> Cp = detail::skew(cp);
-        const BodyParams<S> point{mp, cp * mp, Mat3<S>(-(detail::mul(Cp, Cp) * mp))};
-        b = addParams(b, transformParams(point, R, p));
-      }
+      if (payload_ >= 0 && part.link == payload_link_) b = addParams(b, transformParams(payloadPoint(pi), R, p));
     }
     out.push_back(b);
   }
