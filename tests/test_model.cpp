@@ -388,6 +388,16 @@ TEST_CASE("URDF errors name the file", "[model][bad]") {
   CHECK(loadWith("<origin xyz=\"0.5 0 0\"", "<origin xyz=\"0.5 nan 0\"").find("joint 'elbow'") != std::string::npos);
   CHECK(loadWith("lower=\"-3.0\"", "lower=\"nan\"").find("bad.urdf:34:") != std::string::npos);
   CHECK(loadWith("<mass value=\"2.0\"/>", "<mass value=\"2.5\"/>") == "no error");
+  // not well-formed: the line of the fault (row, column from TinyXML), also with CRLF line ends
+  const std::string broken = loadWith("<mass value=\"2.0\"/>", "<mass value=\"2.0\">");
+  INFO(broken);
+  CHECK(broken.find("not well-formed XML") != std::string::npos);
+  CHECK(broken.find("bad.urdf:") != std::string::npos);
+  std::string crlf;
+  for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  text = crlf;
+  CHECK(loadWith("<mass value=\"2.0\"/>", "<mass value=\"2.5\"/>") == "no error");
+  CHECK(loadWith("ixx=\"0.0001\"", "ixx=\"nan\"").find("bad.urdf:11:") != std::string::npos);
 }
 
 #include "cstab/model/uncertainty.hpp"

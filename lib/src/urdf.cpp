@@ -173,13 +173,19 @@ void checkValues(const TiXmlDocument& doc, const std::string& path) {
 }  // namespace
 
 RobotModel loadUrdfChain(const std::string& path, const std::string& base, const std::string& tip) {
+  // the file is read once: TinyXML checks it and gives the lines, urdfdom builds from the same text
+  std::string text;
   {
-    std::ifstream f(path);
+    std::ifstream f(path, std::ios::binary);
     if (!f) throw InputError(path + ": cannot open the URDF file; expected a readable URDF (robot.urdf)");
+    std::ostringstream ss;
+    ss << f.rdbuf();
+    text = ss.str();
   }
   TiXmlDocument doc;
   {
-    if (!doc.LoadFile(path.c_str())) {
+    doc.Parse(text.c_str(), nullptr, TIXML_ENCODING_UNKNOWN);
+    if (doc.Error()) {
       std::ostringstream os;
       os << path << ":" << doc.ErrorRow() << ":" << doc.ErrorCol() << ": not well-formed XML (" << doc.ErrorDesc()
          << "); expected a URDF document";
@@ -189,7 +195,7 @@ RobotModel loadUrdfChain(const std::string& path, const std::string& base, const
       throw InputError(path + ": the root element is not <robot>; expected a URDF document");
   }
   checkValues(doc, path);  // before urdfdom, which reads some bad numbers as defaults
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   if (!model) throw InputError(path + ": urdfdom could not build a model from this URDF (see its message above)");
   std::ostringstream names;
   {
