@@ -17,6 +17,7 @@
 #include <unsupported/Eigen/AutoDiff>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -388,11 +389,15 @@ TEST_CASE("URDF errors name the file", "[model][bad]") {
   CHECK(loadWith("<origin xyz=\"0.5 0 0\"", "<origin xyz=\"0.5 nan 0\"").find("joint 'elbow'") != std::string::npos);
   CHECK(loadWith("lower=\"-3.0\"", "lower=\"nan\"").find("bad.urdf:34:") != std::string::npos);
   CHECK(loadWith("<mass value=\"2.0\"/>", "<mass value=\"2.5\"/>") == "no error");
-  // not well-formed: the line of the fault (row, column from TinyXML), also with CRLF line ends
+  // not well-formed: file:row:column from TinyXML; the element left open is on line 10, so the
+  // fault is found there or after it
   const std::string broken = loadWith("<mass value=\"2.0\"/>", "<mass value=\"2.0\">");
   INFO(broken);
   CHECK(broken.find("not well-formed XML") != std::string::npos);
-  CHECK(broken.find("bad.urdf:") != std::string::npos);
+  const size_t at = broken.find("bad.urdf:");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::atoi(broken.c_str() + at + 9) >= 10);
+  // and a file with CRLF line ends gives the same lines
   std::string crlf;
   for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
   text = crlf;
