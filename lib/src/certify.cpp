@@ -1309,11 +1309,13 @@ AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, con
   VecX<IAffine> q = z.head(L.n);
   zeroInvariantAngles(L, q);
   const std::vector<RelFrame<IAffine>> step = jointSteps(m, q, 1);
-  std::vector<BodyParams<IAffine>> bodies = nominalBodies<IAffine>(m);
-  if (payload_delta) {  // M_pi - M-bar: the payload's point mass alone, on its site's body (L.payload)
+  // M_pi - M-bar: the payload's point mass alone, on its site's body (L.payload), every other body empty
+  const BodyParams<IAffine> empty{IAffine(0.0), Vec3<IAffine>::Constant(IAffine(0.0)), Mat3<IAffine>::Constant(IAffine(0.0))};
+  std::vector<BodyParams<IAffine>> bodies =
+      payload_delta ? std::vector<BodyParams<IAffine>>(m.joints.size(), empty) : nominalBodies<IAffine>(m);
+  if (payload_delta) {
     const PayloadSite& site = L.payload;
     const BodyParams<IAffine> point = p.uncertainty->payloadPoint(VecX<IAffine>(z.tail(L.np)));
-    for (BodyParams<IAffine>& b : bodies) b = {IAffine(0.0), Vec3<IAffine>::Constant(IAffine(0.0)), Mat3<IAffine>::Constant(IAffine(0.0))};
     bodies[static_cast<size_t>(site.body)] = transformParams(point, detail::cast3<IAffine>(site.R), detail::cast3<IAffine>(site.p));
   }
   const MatX<IAffine> G = massMatrixLean(m, step, bodies);
@@ -3382,26 +3384,24 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         const double mJ2 = std::min((mtop * Interval(std::max(sJ, 0.0))).hi(), std::isfinite(smax) ? smax : kInf);
         // every bound below is a factor times m ||J||^2: the smallest factor, then the product
         double factor = m2;
-        {
-          // and with W = M-bar^-1/2 B, M_pi^-1 B = M-bar^-1/2 W (I + W^T W)^-1, whose singular values
-          // s / (1 + s^2) are at most 1/2: ||X||^2 <= lambda_max(M-bar^-1) m ||J||^2 / 4, with
-          // lambda_max(M-bar^-1) <= 1 / the chain's floor at every theta, and <= alpha_M2 where the
-          // box's lightest mass is 0 (M_pi there is M-bar)
-          const bool light_nominal = mpiIsNominal(p, L, lightestMasses(p, L, box));
-          double inv_nominal = light_nominal ? m2 : kInf;
-          if (L.lambda_min_floor > 0.0)
-            inv_nominal = std::min(inv_nominal, (Interval(1.0) / Interval(L.lambda_min_floor)).hi());
-          if (std::isfinite(inv_nominal)) factor = tighter(factor, (Interval(inv_nominal) * Interval(0.25)).hi());
-          factor = tighter(factor, payloadSchurFactor(p, L, box, J));
-          // and M-bar's Schur form, where the box's lightest mass is above 0: b and d are M-bar's at
-          // every mass and S = S-bar + B_r B_r^T, so S-bar's bound holds for all of them, with the
-          // quarter (without it, the heavier half of a split mass range was bounded some 7 times
-          // above the whole range's on the PUMA's wide boxes, and a mass split gained nothing)
-          if (!light_nominal) {
-            VecX<Interval> bare = box;
-            bare(im) = Interval(0.0);
-            if (mpiIsNominal(p, L, lightestMasses(p, L, bare))) factor = tighter(factor, payloadSchurFactor(p, L, bare, J));
-          }
+        // and with W = M-bar^-1/2 B, M_pi^-1 B = M-bar^-1/2 W (I + W^T W)^-1, whose singular values
+        // s / (1 + s^2) are at most 1/2: ||X||^2 <= lambda_max(M-bar^-1) m ||J||^2 / 4, with
+        // lambda_max(M-bar^-1) <= 1 / the chain's floor at every theta, and <= alpha_M2 where the
+        // box's lightest mass is 0 (M_pi there is M-bar)
+        const bool light_nominal = mpiIsNominal(p, L, lightestMasses(p, L, box));
+        double inv_nominal = light_nominal ? m2 : kInf;
+        if (L.lambda_min_floor > 0.0)
+          inv_nominal = std::min(inv_nominal, (Interval(1.0) / Interval(L.lambda_min_floor)).hi());
+        if (std::isfinite(inv_nominal)) factor = tighter(factor, (Interval(inv_nominal) * Interval(0.25)).hi());
+        factor = tighter(factor, payloadSchurFactor(p, L, box, J));
+        // and M-bar's Schur form, where the box's lightest mass is above 0: b and d are M-bar's at
+        // every mass and S = S-bar + B_r B_r^T, so S-bar's bound holds for all of them, with the
+        // quarter (without it, the heavier half of a split mass range was bounded some 7 times
+        // above the whole range's on the PUMA's wide boxes, and a mass split gained nothing)
+        if (!light_nominal) {
+          VecX<Interval> bare = box;
+          bare(im) = Interval(0.0);
+          if (mpiIsNominal(p, L, lightestMasses(p, L, bare))) factor = tighter(factor, payloadSchurFactor(p, L, bare, J));
         }
         auto timesMJ = [&](double m_j2) { return (Interval(factor) * Interval(m_j2)).hi(); };  // rounded up
         if (std::isfinite(mJ2)) lam = tighter(lam, timesMJ(mJ2));
