@@ -1301,6 +1301,60 @@ TEST_CASE("alpha_M1 with a point-mass payload: the square-root bounds hold on wi
   checkBoxes("data/problems/puma560.yaml", QuantityKind::AlphaM1, 0.1, 12, 67, 71, 400, 0.25, 10, 0.5, 3.0);
 }
 
+TEST_CASE("alpha_M1's chord form in the payload's mass: its remainder's bound holds and is nearly attained",
+          "[bounds][soundness]") {
+  // P(m) = m (I + m G)^-1 is concave in m, so X(m) = (1 - t) X(m0) + t X(m1) - Y E(m) J with
+  // E(m) = (m - m0)(m1 - m) G A(m0) A(m) A(m1) (payloadMassTerm's chord): the bound on ||Y E J||
+  // over a box against X computed directly (base-frame CRBA, M_pi^-1 M-bar - I) at points of the
+  // box, masses inside the range. The largest ratio is 0.62 on these boxes: a bound a quarter of
+  // this one (h^2 / 16 for h^2 / 4) would fail.
+  Setup s("data/problems/puma560.yaml");
+  const int n = s.m.dof(), pm = s.u.payloadMass();
+  const VecX<Interval> Pi = s.u.box();
+  const VecX<Interval> lim = s.w.limitBox();
+  std::mt19937 rng(907);
+  auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto xOf = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& pi) {
+    const ChainFrames<double> F = forwardKinematics<double>(s.m, q);
+    const Eigen::MatrixXd Mpi = massMatrix(s.m, F, s.u.bodies<double>(s.m, pi));
+    return Eigen::MatrixXd(Mpi.ldlt().solve(massMatrix(s.m, F)) - Eigen::MatrixXd::Identity(n, n));
+  };
+  double worst = 0.0;
+  for (int t = 0; t < 16; ++t) {
+    VecX<Interval> box(n + Pi.size());
+    for (int i = 0; i < n; ++i) {
+      const double c = uni(lim(i).lo(), lim(i).hi());
+      box(i) = Interval(c - 0.01, c + 0.01);
+    }
+    for (int i = 0; i < Pi.size(); ++i) box(n + i) = Pi(i);
+    const double m0 = uni(0.0, 0.7), m1 = uni(m0 + 0.2, 1.0);
+    box(n + pm) = Interval(m0, m1);
+    const double z0 = uni(0.0, 0.045);
+    box(n + pm + 3) = Interval(z0, z0 + 0.005);
+    const double chord = testing::payloadChordBound(s.bp, box);
+    REQUIRE(std::isfinite(chord));
+    for (int r = 0; r < 30; ++r) {
+      Eigen::VectorXd q(n), pi(Pi.size());
+      for (int i = 0; i < n; ++i) q(i) = uni(box(i).lo(), box(i).hi());
+      for (int i = 0; i < Pi.size(); ++i) pi(i) = uni(box(n + i).lo(), box(n + i).hi());
+      pi(pm) = m0;
+      const Eigen::MatrixXd X0 = xOf(q, pi);
+      pi(pm) = m1;
+      const Eigen::MatrixXd X1 = xOf(q, pi);
+      for (double f : {0.25, 0.5, 0.75}) {
+        pi(pm) = m0 + f * (m1 - m0);
+        const Eigen::MatrixXd R = xOf(q, pi) - (1.0 - f) * X0 - f * X1;
+        const double rn = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues()(0);
+        INFO("box " << t << ", mass " << pi(pm) << " in [" << m0 << ", " << m1 << "]: " << rn << " > " << chord);
+        CHECK(rn <= chord);
+        worst = std::max(worst, rn / chord);
+      }
+    }
+  }
+  INFO("largest remainder / bound: " << worst);
+  CHECK(worst >= 0.3);
+}
+
 // The square-root lemmas' random cases: A (n x n) = Q diag(ev) Q^T with Q orthogonal and
 // eigenvalues ev over five decades, and B (n x 3) at a scale from 1e-3 to 1e3.
 struct LemmaCase {

@@ -2943,8 +2943,22 @@ double normSquaredSecondOrder(const BoundsProblem& p, QuantityKind k, const Vari
 // continuous and never 0). M-bar over the box is its mean-value enclosure met with the natural
 // one (meetMeanValue). +inf where that is not proved; `smear_dim` gets the variable that smears
 // M-bar most against its diagonal.
+// The chord form, second order in the mass's width h = m1 - m0: with t = (m - m0) / h, P's
+// eigenvalues f(m) = m / (1 + m g) (g an eigenvalue of G) are concave in m, and exactly
+//   f(m) - (1 - t) f(m0) - t f(m1) = (m - m0)(m1 - m) g / ((1 + m0 g)(1 + m g)(1 + m1 g)),
+// so P(m) = (1 - t) P(m0) + t P(m1) + E(m), E(m) = (m - m0)(m1 - m) G A(m0) A(m) A(m1) with
+// A(m) = (I + m G)^-1 (all of them functions of G, so they commute), 0 <= (m - m0)(m1 - m) <=
+// h^2 / 4, and E(m) <= (h^2 / 4) G A(m0)^2 A(m1) =: E-hat. Hence
+//   ||X(m)|| <= max(||X(m0)||, ||X(m1)||) + ||Y E(m) J||,
+//   ||Y E J|| <= (h^2 / 4) ||Y G A(m0) A(m) A(m1) J||, and <= (lambda_max(Y E-hat Y^T)
+//   lambda_max(J^T E-hat J))^1/2 (E >= 0: Cauchy-Schwarz as above),
+// the first with A(m) enclosed over the mass's range. `chord` gets the smaller of the two last
+// bounds (+inf where none formed); upperCore adds it to the larger of the ends' enclosures. On a
+// PUMA box of the plateau (docs/bounds.md) 16 x 2 pieces over cz and the mass settle it where
+// the first-order term needed 32 x 8.
 double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const PayloadSite& site, const VecX<Interval>& box,
-                       int* smear_dim) {
+                       int* smear_dim, double* chord) {
+  if (chord) *chord = kInf;
   const RobotModel& m = p.robot();
   const int im = L.n + L.nv + p.uncertainty->payloadMass();
   VecX<Interval> q = box.head(L.n);
@@ -3003,6 +3017,25 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
       const double direct = (Interval(m1 - m0) * sigmaMaxBracket(mul(mul(w.Y, E), w.J))).hi();
       term = tighter(term, direct);
     } catch (const std::domain_error&) {
+    }
+    if (chord) {  // the chord form's term (above)
+      try {
+        const Interval q4 = sqr(m1 - m0) / Interval(4.0);
+        const IMatrix A0 = solvePreconditioned<Interval>(identityPlus(w.G, m0), I3);
+        const IMatrix A1 = solvePreconditioned<Interval>(identityPlus(w.G, m1), I3);
+        const IMatrix Am = solvePreconditioned<Interval>(identityPlus(w.G, Interval(box(im).lo(), box(im).hi())), I3);
+        const IMatrix GA0 = mul(w.G, A0);
+        *chord = (q4 * sigmaMaxBracket(mul(mul(w.Y, mul(mul(GA0, Am), A1)), w.J))).hi();
+        IMatrix Eh = mul(mul(GA0, A0), A1);  // symmetric: each entry and its mirror enclose one value
+        for (int r = 0; r < 3; ++r)
+          for (int c = r + 1; c < 3; ++c) Eh(r, c) = Eh(c, r) = meet(Eh(r, c), Eh(c, r));
+        const double ya = symmetricEigenvalueBounds(mul(mul(w.Y, Eh), Yt)).max_upper;
+        const double jb = symmetricEigenvalueBounds(mul(mul(Jt, Eh), w.J)).max_upper;
+        if (std::isfinite(ya) && std::isfinite(jb))
+          *chord = tighter(*chord, (q4 * sqrt_nonneg(Interval(std::max(ya, 0.0)) * Interval(std::max(jb, 0.0)))).hi());
+      } catch (const std::domain_error&) {
+      }
+      if (std::isnan(*chord)) *chord = kInf;
     }
     return term;
   } catch (const std::domain_error&) {  // M-bar or I + m G not proved regular (InconclusiveBound too)
@@ -3207,7 +3240,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
     const double m_range = im >= 0 ? p.uncertainty->box()(im - L.n - L.nv).width() : 0.0;
     if (im >= 0 && box(im).lo() < box(im).hi() && box(im).width() > m_range / 16.0) {
       int smear = -1;
-      const double dm = payloadMassTerm(p, L, site, box, &smear);
+      double chord = kInf;
+      const double dm = payloadMassTerm(p, L, site, box, &smear, &chord);
       if (!std::isfinite(dm)) {  // M-bar not proved regular: the direct form alone, split where M-bar smears most
         int sd_all = -1;
         const double all = upperCore(p, k, L, box, second_order, &sd_all, enough, false);
@@ -3218,12 +3252,18 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         VecX<Interval> top = box;
         top(im) = Interval(box(im).hi());
         int sd = -1;
-        const double main = upperCore(p, k, L, top, second_order, &sd, enough - dm);
+        const double main = upperCore(p, k, L, top, second_order, &sd, enough - std::min(dm, chord));
+        double u = (Interval(main) + Interval(dm)).hi();
+        if (chord < dm && !(u <= enough) && main + chord <= enough) {  // the chord form: the box's lightest mass too
+          VecX<Interval> bottom = box;
+          bottom(im) = Interval(box(im).lo());
+          const double low = upperCore(p, k, L, bottom, second_order, nullptr, enough - chord);
+          u = std::min(u, (Interval(std::max(main, low)) + Interval(chord)).hi());
+        }
         if (split_dim) {  // the mass where its term is more than the rest's excess over the centre
           const double fc = quantityAt(p, k, L, centre(top));
-          *split_dim = !(dm <= main - fc) ? im : sd;
+          *split_dim = !(u - main <= main - fc) ? im : sd;
         }
-        const double u = (Interval(main) + Interval(dm)).hi();
         if (u <= enough) return u;
         // not settled: the enclosure over the whole box (the mass a variable of its mean-value
         // form) may still be tighter, on boxes where M-bar's solve is only just proved regular
@@ -4010,6 +4050,15 @@ QuantityResult gridEstimate(const BoundsProblem& p, QuantityKind k, long N) {
   if (bestz.size()) fillWitness(p, L, bestz, res);
   res.seconds = since(t0);
   return res;
+}
+
+double testing::payloadChordBound(const BoundsProblem& p, const VecX<Interval>& box) {
+  const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
+  if (L.payload.body < 0 || box.size() != L.size()) return kInf;
+  int smear = -1;
+  double chord = kInf;
+  payloadMassTerm(p, L, L.payload, box, &smear, &chord);
+  return chord;
 }
 
 }  // namespace cstab

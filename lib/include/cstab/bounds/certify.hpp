@@ -68,6 +68,11 @@ MatX<IDual> massMatrixDual(const RobotModel& m, const VecX<IDual>& q);
 // alpha_M1's Schur form (payloadSchurFactor) on one point matrix M = [A b; b^T d] (axis e): is
 // S = A - b b^T / d proved above lam I (pencil false) or above lam (I + b b^T / d^2) (pencil true)?
 bool schurComplementAbove(const Eigen::MatrixXd& M, Eigen::Index e, double lam, bool pencil);
+// alpha_M1's chord form for a point-mass payload over a box of its layout (theta, then the
+// parameters, as upperOverBox takes it) whose mass spans [m0, m1]: an upper bound on
+// ||X(m) - (1 - t) X(m0) - t X(m1)||, t = (m - m0) / (m1 - m0), over the box; +inf where none
+// formed or the payload is not the only uncertain body.
+double payloadChordBound(const BoundsProblem& p, const VecX<Interval>& box);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
