@@ -394,9 +394,10 @@ TEST_CASE("URDF errors name the file", "[model][bad]") {
   const std::string broken = loadWith("<mass value=\"2.0\"/>", "<mass value=\"2.0\">");
   INFO(broken);
   CHECK(broken.find("not well-formed XML") != std::string::npos);
-  const size_t at = broken.find("bad.urdf:");
+  const std::string file_colon = "bad.urdf:";
+  const size_t at = broken.find(file_colon);
   REQUIRE(at != std::string::npos);
-  CHECK(std::atoi(broken.c_str() + at + 9) >= 10);
+  CHECK(std::atoi(broken.c_str() + at + file_colon.size()) >= 10);
   // and a file with CRLF line ends gives the same lines
   std::string crlf;
   for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
