@@ -3009,21 +3009,16 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
     double term = kInf;
     if (std::isfinite(a) && std::isfinite(b)) term = sqrt_nonneg(Interval(std::max(a, 0.0)) * Interval(std::max(b, 0.0))).hi();
     // or directly: X(m) - X(m1) = (m1 - m) Y (I + m G)^-1 (I + m1 G)^-1 J, with (I + m G)^-1
-    // enclosed over the mass's range
+    // enclosed over the mass's range (Am), and the chord form's term (above)
     const IMatrix I3 = scaledIdentity(3, Interval(1.0));
     try {
-      const IMatrix E = mul(solvePreconditioned<Interval>(identityPlus(w.G, Interval(box(im).lo(), box(im).hi())), I3),
-                            solvePreconditioned<Interval>(identityPlus(w.G, m1), I3));
-      const double direct = (Interval(m1 - m0) * sigmaMaxBracket(mul(mul(w.Y, E), w.J))).hi();
+      const IMatrix Am = solvePreconditioned<Interval>(identityPlus(w.G, Interval(box(im).lo(), box(im).hi())), I3);
+      const IMatrix A1 = solvePreconditioned<Interval>(identityPlus(w.G, m1), I3);
+      const double direct = (Interval(m1 - m0) * sigmaMaxBracket(mul(mul(w.Y, mul(Am, A1)), w.J))).hi();
       term = tighter(term, direct);
-    } catch (const std::domain_error&) {
-    }
-    if (chord) {  // the chord form's term (above)
-      try {
+      if (chord) {
         const Interval q4 = sqr(m1 - m0) / Interval(4.0);
         const IMatrix A0 = solvePreconditioned<Interval>(identityPlus(w.G, m0), I3);
-        const IMatrix A1 = solvePreconditioned<Interval>(identityPlus(w.G, m1), I3);
-        const IMatrix Am = solvePreconditioned<Interval>(identityPlus(w.G, Interval(box(im).lo(), box(im).hi())), I3);
         const IMatrix GA0 = mul(w.G, A0);
         *chord = (q4 * sigmaMaxBracket(mul(mul(w.Y, mul(mul(GA0, Am), A1)), w.J))).hi();
         IMatrix Eh = mul(mul(GA0, A0), A1);  // symmetric: each entry and its mirror enclose one value
@@ -3033,10 +3028,10 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
         const double jb = symmetricEigenvalueBounds(mul(mul(Jt, Eh), w.J)).max_upper;
         if (std::isfinite(ya) && std::isfinite(jb))
           *chord = tighter(*chord, (q4 * sqrt_nonneg(Interval(std::max(ya, 0.0)) * Interval(std::max(jb, 0.0)))).hi());
-      } catch (const std::domain_error&) {
       }
-      if (std::isnan(*chord)) *chord = kInf;
+    } catch (const std::domain_error&) {
     }
+    if (chord && std::isnan(*chord)) *chord = kInf;
     return term;
   } catch (const std::domain_error&) {  // M-bar or I + m G not proved regular (InconclusiveBound too)
     return kInf;
