@@ -1309,14 +1309,15 @@ AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, con
   VecX<IAffine> q = z.head(L.n);
   zeroInvariantAngles(L, q);
   const std::vector<RelFrame<IAffine>> step = jointSteps(m, q, 1);
-  // M_pi - M-bar: the payload's point mass alone, on its site's body (L.payload), every other body empty
-  const BodyParams<IAffine> empty{IAffine(0.0), Vec3<IAffine>::Constant(IAffine(0.0)), Mat3<IAffine>::Constant(IAffine(0.0))};
-  std::vector<BodyParams<IAffine>> bodies =
-      payload_delta ? std::vector<BodyParams<IAffine>>(m.joints.size(), empty) : nominalBodies<IAffine>(m);
-  if (payload_delta) {
+  std::vector<BodyParams<IAffine>> bodies;
+  if (payload_delta) {  // M_pi - M-bar: the payload's point mass alone, on its site's body (L.payload), every other body empty
+    const BodyParams<IAffine> empty{IAffine(0.0), Vec3<IAffine>::Constant(IAffine(0.0)), Mat3<IAffine>::Constant(IAffine(0.0))};
+    bodies.assign(m.joints.size(), empty);
     const PayloadSite& site = L.payload;
     const BodyParams<IAffine> point = p.uncertainty->payloadPoint(VecX<IAffine>(z.tail(L.np)));
     bodies[static_cast<size_t>(site.body)] = transformParams(point, detail::cast3<IAffine>(site.R), detail::cast3<IAffine>(site.p));
+  } else {
+    bodies = nominalBodies<IAffine>(m);
   }
   const MatX<IAffine> G = massMatrixLean(m, step, bodies);
   const Eigen::Index n = G.rows();
