@@ -1355,6 +1355,60 @@ TEST_CASE("alpha_M1's chord form in the payload's mass: its remainder's bound ho
   CHECK(worst >= 0.3);
 }
 
+TEST_CASE("alpha_M1's Schur factor: its pencil eigenvalue holds over the box and is proved close to the centre's",
+          "[bounds][soundness]") {
+  // payloadSchurFactor proves S-bar >= frac mu (I + b b^T / d^2) over a box, mu the centre's pencil
+  // eigenvalue and frac the largest of 0.995, 0.95, 0.8, 0.4 that its relative bounds prove. Its
+  // factor f = 1 / (4 frac mu) (the lightest mass 0: the quarter) must then be at most 1 / (4 mu(z))
+  // at every point z of the box, mu(z) computed here from the base-frame CRBA; on boxes 0.004 rad
+  // wide it must be within 1 % of the centre's (0.8 and 0.4 alone left it 25 % above).
+  Setup s("data/problems/puma560.yaml");
+  const int n = s.m.dof(), pm = s.u.payloadMass(), e = n - 1;  // the payload sits on the flange's axis
+  const VecX<Interval> Pi = s.u.box();
+  const VecX<Interval> lim = s.w.limitBox();
+  std::mt19937 rng(911);
+  auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto muOf = [&](const Eigen::VectorXd& q) {
+    const Eigen::MatrixXd M = massMatrix(s.m, forwardKinematics<double>(s.m, q));
+    const Eigen::VectorXd b = M.col(e).head(e);
+    const double d = M(e, e);
+    const Eigen::MatrixXd S = M.topLeftCorner(e, e) - b * b.transpose() / d;
+    const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(e, e) + b * b.transpose() / (d * d);
+    return Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(S, P, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  };
+  int finite = 0;
+  for (double h : {0.002, 0.02, 0.2, 0.6}) {
+    for (int t = 0; t < 8; ++t) {
+      VecX<Interval> box(n + Pi.size());
+      Eigen::VectorXd c(n);
+      for (int i = 0; i < n; ++i) {
+        c(i) = uni(lim(i).lo() + h, lim(i).hi() - h);
+        box(i) = Interval(c(i) - h, c(i) + h);
+      }
+      for (int i = 0; i < Pi.size(); ++i) box(n + i) = Pi(i);
+      REQUIRE(box(n + pm).lo() == 0.0);
+      const double f = testing::payloadSchurFactor(s.bp, box);
+      if (h < 0.1) REQUIRE(std::isfinite(f));
+      if (!std::isfinite(f)) continue;
+      ++finite;
+      const double proved = 1.0 / (4.0 * f);
+      for (int r = 0; r < 40; ++r) {
+        Eigen::VectorXd q(n);
+        for (int i = 0; i < n; ++i) q(i) = uni(box(i).lo(), box(i).hi());
+        const double mu = muOf(q);
+        INFO("h " << h << ", box " << t << ": mu " << mu << " < proved " << proved);
+        CHECK(mu >= proved * (1.0 - 1e-9));
+      }
+      if (h < 0.01) {
+        const double mu_c = muOf(c);
+        INFO("h " << h << ", box " << t << ": proved " << proved << " against the centre's " << mu_c);
+        CHECK(proved >= 0.99 * mu_c);
+      }
+    }
+  }
+  CHECK(finite >= 16);
+}
+
 // The square-root lemmas' random cases: A (n x n) = Q diag(ev) Q^T with Q orthogonal and
 // eigenvalues ev over five decades, and B (n x 3) at a scale from 1e-3 to 1e3.
 struct LemmaCase {

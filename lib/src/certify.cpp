@@ -3157,6 +3157,16 @@ namespace {
 // Where lam bounds S-bar itself (the chain's floor; the relative bounds where the box's lightest
 // mass is 0), a quarter of that: with W = S-bar^-1/2 B_r, S^-1 B_r = S-bar^-1/2 W (I + W^T W)^-1,
 // whose singular values s / (1 + s^2) are at most 1/2, so ||S^-1 B_r||^2 <= 1 / (4 lam).
+// The largest of a few fractions of a floating-point eigenvalue at which `proves` proves a lower
+// bound, or 0. 0.8 first, then 0.4 where it fails: a box that proves neither (all of the
+// Panda's in its first 10 s) pays two proofs, as before. Where 0.8 holds, 0.995 and then 0.95:
+// the factors below go as 1 / frac, and the PUMA's narrow boxes prove 0.999.
+template <class Proves> double provedFraction(const Proves& proves) {
+  if (!proves(0.8)) return proves(0.4) ? 0.4 : 0.0;
+  if (proves(0.995)) return 0.995;
+  return proves(0.95) ? 0.95 : 0.8;
+}
+
 double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
   const Eigen::Index n = J.cols();
   int e = -1, zeros = 0;
@@ -3212,13 +3222,12 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
       const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(Sc, P, Eigen::EigenvaluesOnly);
       const double mu = ges.info() == Eigen::Success ? ges.eigenvalues()(0) : 0.0;
       if (mu > 0.0 && std::isfinite(mu))
-        for (double frac : {0.8, 0.4})
-          if (proves(frac * mu, true))
-            return std::min(floored, (Interval(1.0) / Interval(frac * mu) * Interval(light_is_nominal ? 0.25 : 1.0)).hi());
+        if (const double frac = provedFraction([&](double f) { return proves(f * mu, true); }); frac > 0.0)
+          return std::min(floored, (Interval(1.0) / Interval(frac * mu) * Interval(light_is_nominal ? 0.25 : 1.0)).hi());
     }
     if (!(lc > 0.0)) return floored;
-    for (double frac : {0.8, 0.4})
-      if (proves(frac * lc, false)) return std::min(floored, factor(frac * lc, light_is_nominal));
+    if (const double frac = provedFraction([&](double f) { return proves(f * lc, false); }); frac > 0.0)
+      return std::min(floored, factor(frac * lc, light_is_nominal));
     return floored;
   } catch (const std::domain_error&) {
   }
@@ -4055,6 +4064,15 @@ double testing::payloadChordBound(const BoundsProblem& p, const VecX<Interval>& 
   double chord = kInf;
   payloadMassTerm(p, L, L.payload, box, &smear, &chord);
   return chord;
+}
+
+double testing::payloadSchurFactor(const BoundsProblem& p, const VecX<Interval>& box) {
+  const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
+  if (L.payload.body < 0 || box.size() != L.size()) return kInf;
+  VecX<Interval> q = box.head(L.n);
+  zeroInvariantAngles(L, q);
+  const IMatrix J = payloadJacobian<Interval>(p, L.payload, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
+  return cstab::payloadSchurFactor(p, L, box, J);  // the anonymous namespace's
 }
 
 }  // namespace cstab
