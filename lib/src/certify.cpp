@@ -3142,6 +3142,16 @@ bool testing::schurComplementAbove(const Eigen::MatrixXd& M, Eigen::Index e, dou
 }
 namespace {
 
+// The largest of a few fractions of a floating-point eigenvalue at which `proves` proves a lower
+// bound, or 0. 0.8 first, then 0.4 where it fails: a box that proves neither (all of the
+// Panda's in its first 10 s) pays two proofs, as before. Where 0.8 holds, 0.995 and then 0.95:
+// payloadSchurFactor's factors go as 1 / frac, and the PUMA's narrow boxes prove 0.999.
+template <class Proves> double provedFraction(const Proves& proves) {
+  if (!proves(0.8)) return proves(0.4) ? 0.4 : 0.0;
+  if (proves(0.995)) return 0.995;
+  return proves(0.95) ? 0.95 : 0.8;
+}
+
 // The square-root bound of alpha_M1 (upperCore) with alpha_M2 = lambda_max(M_pi^-1) replaced,
 // where the payload's Jacobian J has one column e exactly 0 over the box (the PUMA's flange
 // axis, with the payload on it): then B = m^1/2 J^T has row e zero, and with r the other rows,
@@ -3157,16 +3167,6 @@ namespace {
 // Where lam bounds S-bar itself (the chain's floor; the relative bounds where the box's lightest
 // mass is 0), a quarter of that: with W = S-bar^-1/2 B_r, S^-1 B_r = S-bar^-1/2 W (I + W^T W)^-1,
 // whose singular values s / (1 + s^2) are at most 1/2, so ||S^-1 B_r||^2 <= 1 / (4 lam).
-// The largest of a few fractions of a floating-point eigenvalue at which `proves` proves a lower
-// bound, or 0. 0.8 first, then 0.4 where it fails: a box that proves neither (all of the
-// Panda's in its first 10 s) pays two proofs, as before. Where 0.8 holds, 0.995 and then 0.95:
-// the factors below go as 1 / frac, and the PUMA's narrow boxes prove 0.999.
-template <class Proves> double provedFraction(const Proves& proves) {
-  if (!proves(0.8)) return proves(0.4) ? 0.4 : 0.0;
-  if (proves(0.995)) return 0.995;
-  return proves(0.95) ? 0.95 : 0.8;
-}
-
 double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
   const Eigen::Index n = J.cols();
   int e = -1, zeros = 0;

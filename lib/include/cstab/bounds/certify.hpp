@@ -74,9 +74,9 @@ bool schurComplementAbove(const Eigen::MatrixXd& M, Eigen::Index e, double lam, 
 // formed or the payload is not the only uncertain body.
 double payloadChordBound(const BoundsProblem& p, const VecX<Interval>& box);
 // alpha_M1's Schur factor (payloadSchurFactor) over such a box, without the chain's floor: a
-// bound f with ||M_pi^-1 B||^2 <= f (B = m^1/2 J^T) at every point of the box, from a lower
-// bound 1 / (4 f) on the pencil eigenvalue mu = lambda_min(S-bar, I + b b^T / d^2) (with the
-// quarter, where the box's lightest mass is 0); +inf where none is proved.
+// bound f with ||M_pi^-1 B||^2 <= f (B = m^1/2 J^T) at every point of the box, +inf where none
+// is proved. Where the box's lightest mass is 0, 1 / (4 f) is a lower bound on the pencil
+// eigenvalue mu = lambda_min(S-bar, I + b b^T / d^2) over the box.
 double payloadSchurFactor(const BoundsProblem& p, const VecX<Interval>& box);
 }  // namespace testing
 
