@@ -872,6 +872,12 @@ template <class S> void zeroInvariantAngles(const VariableLayout& L, VecX<S>& q)
   if (L.drop_first) q(0) = S(0.0);
   if (L.drop_last) q(L.n - 1) = S(0.0);
 }
+// J's interval enclosure over a box of alpha_M1's layout (the angles that M does not depend on at 0)
+IMatrix payloadJacobianOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  VecX<Interval> q = box.head(L.n);
+  zeroInvariantAngles(L, q);
+  return payloadJacobian<Interval>(p, L.payload, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
+}
 
 // C-bar(theta, theta_dot) - C_pi(theta, theta_dot) without friction, with or without gravity's
 // part: Coriolis, centrifugal and gravity torques of the difference bodies (the positions taken
@@ -3417,9 +3423,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         // B^T M_pi^-1 B <= I and B^T M_pi^-2 B <= lambda_max(M_pi^-1) B^T M_pi^-1 B: hence
         //   ||X|| <= ||M_pi^-1 B|| ||B|| <= (alpha_M2 m lambda_max(J J^T))^1/2,
         // the square root of the ratio bound above (whose sigma_max(M-bar - M_pi) is m ||J||^2)
-        VecX<Interval> q = box.head(L.n);
-        zeroInvariantAngles(L, q);
-        const IMatrix J = payloadJacobian<Interval>(p, site, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
+        const IMatrix J = payloadJacobianOver(p, L, box);
         const double sJ = std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
                                    payloadJacobianNorm2(p, site, VecX<Interval>(box.tail(L.np))));
         const int im = L.n + L.nv + p.uncertainty->payloadMass();
@@ -4060,19 +4064,15 @@ QuantityResult gridEstimate(const BoundsProblem& p, QuantityKind k, long N) {
 double testing::payloadChordBound(const BoundsProblem& p, const VecX<Interval>& box) {
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
   if (L.payload.body < 0 || box.size() != L.size()) return kInf;
-  int smear = -1;
   double chord = kInf;
-  payloadMassTerm(p, L, L.payload, box, &smear, &chord);
+  payloadMassTerm(p, L, L.payload, box, nullptr, &chord);  // no smear: only the chord is asked for
   return chord;
 }
 
 double testing::payloadSchurFactor(const BoundsProblem& p, const VecX<Interval>& box) {
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
   if (L.payload.body < 0 || box.size() != L.size()) return kInf;
-  VecX<Interval> q = box.head(L.n);
-  zeroInvariantAngles(L, q);
-  const IMatrix J = payloadJacobian<Interval>(p, L.payload, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
-  return cstab::payloadSchurFactor(p, L, box, J);  // the anonymous namespace's
+  return cstab::payloadSchurFactor(p, L, box, payloadJacobianOver(p, L, box));  // the anonymous namespace's
 }
 
 }  // namespace cstab
