@@ -1409,6 +1409,101 @@ TEST_CASE("alpha_M1's Schur factor: its pencil eigenvalue holds over the box and
   CHECK(finite >= 16);
 }
 
+TEST_CASE("alpha_M1's frozen-inertia bound: exact at points, holds over boxes, closes near the value on narrow ones",
+          "[bounds][soundness]") {
+  // frozenInertiaBound freezes M-bar at the box's centre (its variation over the angles a relative
+  // perturbation eps, paid as kappa ||B||) and cuts the payload's mass and centre of mass into
+  // cells of 3 x 3 forms (Woodbury, the Schur complement on the flange's axis). At a point it is
+  // sigma_max(X) itself, which checks the algebra against quantityAt's direct M_pi^-1 (M-bar -
+  // M_pi); over a box it must hold against dense samples (each box's payload swept on a grid at
+  // random angles), and on boxes 0.001 rad wide over the whole payload set it must close within
+  // 2 % of the sampled maximum (the square-root bounds gave such boxes 16.42 against some 12.7).
+  // The Panda's M-bar varies faster against itself (eps about 0.004 on boxes 0.001 rad wide,
+  // against the PUMA's 0.001 on its top boxes 0.0006-0.015 rad wide): it is checked for soundness
+  // only, its narrow boxes closing to 4-12 % above the sampled maximum.
+  for (const char* path : {"data/problems/puma560.yaml", "data/problems/panda.yaml"}) {
+    const bool puma = std::string(path).find("puma") != std::string::npos;
+    Setup s(path);
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM1);
+    REQUIRE(L.payload.body >= 0);
+    const VecX<Interval> D = domainBox(s.bp, QuantityKind::AlphaM1);
+    const int n = L.n, im = L.n + L.nv + s.u.payloadMass(), icz = im + 3;
+    std::mt19937 rng(523);
+    auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    auto mid = [](const VecX<Interval>& b) {
+      Eigen::VectorXd c(b.size());
+      for (Eigen::Index i = 0; i < b.size(); ++i) c(i) = b(i).mid();
+      return c;
+    };
+    auto randomCentre = [&](double h) {
+      Eigen::VectorXd c = mid(D);
+      for (int i = 0; i < n; ++i) c(i) = uni(D(i).lo() + h, D(i).hi() - h);
+      return c;
+    };
+    for (int t = 0; t < 12; ++t) {  // points: the bound is the value
+      Eigen::VectorXd z = randomCentre(0.0);
+      z(im) = uni(D(im).lo(), D(im).hi());
+      z(icz) = uni(D(icz).lo(), D(icz).hi());
+      VecX<Interval> pt(z.size());
+      for (Eigen::Index i = 0; i < z.size(); ++i) pt(i) = Interval(z(i));
+      const double f = testing::frozenInertiaBound(s.bp, pt, std::numeric_limits<double>::infinity(), 1), v = quantityAt(s.bp, QuantityKind::AlphaM1, z);
+      INFO(path << ": point " << t << ", value " << v);
+      CHECK(f >= v * (1.0 - 1e-12));
+      CHECK(f <= v * (1.0 + 1e-6) + 1e-12);
+    }
+    for (double h : {0.004, 0.02}) {  // one payload: the angles' part alone, against the box's corners
+      for (int t = 0; t < 6; ++t) {
+        const Eigen::VectorXd c = randomCentre(h);
+        VecX<Interval> box = D;
+        for (int i = 0; i < n; ++i) box(i) = Interval(c(i) - h, c(i) + h);
+        box(im) = Interval(uni(D(im).lo(), D(im).hi()));
+        box(icz) = Interval(uni(D(icz).lo(), D(icz).hi()));
+        Eigen::VectorXd z = mid(box);
+        double smax = 0.0;
+        for (unsigned corner = 0; corner < (1u << n); ++corner) {
+          for (int i = 0; i < n; ++i) z(i) = (corner >> i) & 1u ? box(i).hi() : box(i).lo();
+          smax = std::max(smax, quantityAt(s.bp, QuantityKind::AlphaM1, z));
+        }
+        const double f = testing::frozenInertiaBound(s.bp, box, std::numeric_limits<double>::infinity(), 1);
+        INFO(path << ": one payload, h " << h << ", box " << t << ": bound " << f << ", largest at a corner " << smax);
+        CHECK(f >= smax * (1.0 - 1e-9));
+      }
+    }
+    int closed = 0;
+    for (double h : {0.0005, 0.004, 0.02}) {
+      for (int t = 0; t < 6; ++t) {
+        const Eigen::VectorXd c = randomCentre(h);
+        VecX<Interval> box = D;
+        for (int i = 0; i < n; ++i) box(i) = Interval(c(i) - h, c(i) + h);
+        if (t % 2) {  // a part of the payload set
+          const double m0 = uni(D(im).lo(), D(im).hi()), cz0 = uni(D(icz).lo(), D(icz).hi());
+          box(im) = Interval(m0, uni(m0, D(im).hi()));
+          box(icz) = Interval(cz0, uni(cz0, D(icz).hi()));
+        }
+        double smax = 0.0;
+        for (int r = 0; r < 24; ++r) {
+          Eigen::VectorXd z = mid(box);
+          for (int i = 0; i < n; ++i) z(i) = uni(box(i).lo(), box(i).hi());
+          for (int a = 0; a <= 4; ++a)
+            for (int b = 0; b <= 20; ++b) {
+              z(im) = box(im).lo() + box(im).width() * (r % 2 ? a / 4.0 : uni(0.0, 1.0));
+              z(icz) = box(icz).lo() + box(icz).width() * b / 20.0;
+              smax = std::max(smax, quantityAt(s.bp, QuantityKind::AlphaM1, z));
+            }
+        }
+        const double f = testing::frozenInertiaBound(s.bp, box, 1.01 * smax, 4096);
+        INFO(path << ": h " << h << ", box " << t << ": bound " << f << ", sampled max " << smax);
+        CHECK(f >= smax * (1.0 - 1e-9));
+        if (puma && h < 0.001 && t % 2 == 0) {
+          CHECK(f <= 1.02 * smax);
+          ++closed;
+        }
+      }
+    }
+    CHECK(closed == (puma ? 3 : 0));
+  }
+}
+
 // The square-root lemmas' random cases: A (n x n) = Q diag(ev) Q^T with Q orthogonal and
 // eigenvalues ev over five decades, and B (n x 3) at a scale from 1e-3 to 1e3.
 struct LemmaCase {
@@ -1452,6 +1547,43 @@ TEST_CASE("the square-root bounds' lemma: ||(A + B B^T)^-1 B||^2 <= 1 / (4 lambd
   B(0, 0) = 1e-2;
   const Eigen::MatrixXd X = (A + B * B.transpose()).ldlt().solve(B);
   CHECK(X.squaredNorm() * 4.0 * 1e-4 == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("the frozen-inertia perturbation: ||P^1/2 (X_r - X_f)|| <= ||P^1/2 L^-T|| eps / (2 (1 - eps)) ||B||",
+          "[bounds]") {
+  // frozenInertiaBound's kappa: with S_f = L L^T, S-bar = L (I + E) L^T (||E|| <= eps < 1),
+  // S = S-bar + B B^T and X = S^-1 B B^T, X_f = (S_f + B B^T)^-1 B B^T, the difference is
+  // -L^-T T^-1 E T0^-1 W B^T (W = L^-1 B, T0 = I + W W^T, T = T0 + E), at most ||L^-T|| ||E|| / (2 (1 -
+  // eps)) ||B|| (||T0^-1 W|| <= 1/2), and P^1/2 (any P > 0) multiplies both sides. Random S_f with
+  // eigenvalues over five decades (randomLemmaCase), E of norm eps in 1e-4..0.5, P = I + b b^T /
+  // d^2 at random; the ratio of the two sides comes near 1 (0.49 with this seed), so a kappa
+  // several times too small, or 0, fails here.
+  std::mt19937 rng(613);
+  std::normal_distribution<double> g(0.0, 1.0);
+  double worst = 0.0;
+  for (int t = 0; t < 400; ++t) {
+    const int r = 5;
+    const LemmaCase c = randomLemmaCase(rng, g, r);
+    const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(c.A).matrixL();
+    Eigen::MatrixXd E = Eigen::MatrixXd::NullaryExpr(r, r, [&]() { return g(rng); });
+    E = (E + E.transpose()).eval();
+    const double eps = std::pow(10.0, -4.0 + 3.7 * std::uniform_real_distribution<double>(0.0, 1.0)(rng));
+    E *= eps / Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(E).eigenvalues().cwiseAbs().maxCoeff();
+    const Eigen::MatrixXd Sbar = L * (Eigen::MatrixXd::Identity(r, r) + E) * L.transpose();
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(r, [&]() { return g(rng); });
+    const double d = std::exp(g(rng));
+    const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(r, r) + b * b.transpose() / (d * d);
+    const Eigen::MatrixXd P12 = Eigen::LLT<Eigen::MatrixXd>(P).matrixL().transpose();  // ||P^1/2 y|| = ||P12 y||
+    const Eigen::MatrixXd BB = c.B * c.B.transpose();
+    const Eigen::MatrixXd X = (Sbar + BB).ldlt().solve(BB), Xf = (c.A + BB).ldlt().solve(BB);
+    const Eigen::MatrixXd Lit = L.transpose().triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(r, r));
+    auto norm = [](const Eigen::MatrixXd& M) { return Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues()(0); };
+    const double bound = norm(P12 * Lit) * eps / (2.0 * (1.0 - eps)) * norm(c.B);
+    worst = std::max(worst, norm(P12 * (X - Xf)) / bound);
+  }
+  INFO("largest ||P^1/2 (X_r - X_f)|| / bound: " << worst);
+  CHECK(worst <= 1.0 + 1e-6);
+  CHECK(worst >= 0.3);
 }
 
 TEST_CASE("the Schur form's pencil: ||M^-1 B||^2 <= 1 / (4 mu) where S-bar >= mu (I + b b^T / d^2), B's row e zero",

@@ -2763,6 +2763,11 @@ VecX<Interval> lightestMasses(const BoundsProblem& p, const VariableLayout& L, V
 double upperUnshrunkAt(const BoundsProblem& p, QuantityKind k, const VariableLayout& L, const VecX<Interval>& box,
                        bool second_order, int* split_dim, double enough, bool affine_m2 = true);
 
+// alpha_M1's frozen-inertia bound (below, with the payload's cells it may spend)
+double frozenInertiaBound(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, double enough,
+                          int max_cells);
+constexpr int kFrozenCells = 256;
+
 // sup over the box of the quantity, without the test-only shrink: alpha_dC by its inner search,
 // alpha_M2 at the lightest masses, then (upperUnshrunkAt) vertex by vertex of the parameter box
 // where vertexDims allows it (exact: the supremum over those parameters is at a vertex)
@@ -2778,6 +2783,23 @@ double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayou
     for (int i = L.n + L.nv; i < L.size(); ++i) moved = moved || !(light(i) == box(i));
     if (hint && moved) *hint = centre(light);  // where the box's worst case may lie: a witness candidate
     return upperUnshrunkAt(p, k, L, light, second_order, split_dim, enough, affine_m2);
+  }
+  if (k == QuantityKind::AlphaM1 && L.payload.body >= 0) {
+    // where the other enclosures leave the box unsettled, the frozen-inertia bound, and the
+    // widest free angle split: it resolves the payload's parameters itself, and the others'
+    // bound on such a box (the square-root bounds') does not shrink with them
+    const double u = upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough, affine_m2);
+    if (u <= enough) return u;
+    const double f = frozenInertiaBound(p, L, box, enough, kFrozenCells);
+    if (split_dim && f < u) {
+      double w = -1.0;
+      for (int i = 0; i < L.n; ++i)
+        if (!constantIn(L, box, i) && box(i).width() > w) {
+          w = box(i).width();
+          *split_dim = i;
+        }
+    }
+    return tighter(u, f);
   }
   return upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough, affine_m2);
 }
@@ -3235,6 +3257,244 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     if (const double frac = provedFraction([&](double f) { return proves(f * lc, false); }); frac > 0.0)
       return std::min(floored, factor(frac * lc, light_is_nominal));
     return floored;
+  } catch (const std::domain_error&) {
+  }
+  return kInf;
+}
+
+// lambda_max(T Q) over every T >= 0 in T and Q > 0 in Q (interval matrices): with Lq the
+// floating-point Cholesky factor of Q's midpoint (a point matrix), T Q is similar to
+// Lq^T T Lq Lq^-1 Q Lq^-T, and lambda_max(A B) <= lambda_max(A) lambda_max(B) for A, B >= 0;
+// Lq^-1 by forward substitution in interval arithmetic. Where Q's midpoint has no Cholesky factor,
+// lambda_max(T) lambda_max(Q).
+double lambdaMaxProduct(const IMatrix& T, const IMatrix& Q) {
+  const Eigen::Index k = Q.rows();
+  auto nonneg = [](double x) { return Interval(std::max(x, 0.0)); };
+  const Eigen::LLT<Eigen::MatrixXd> llt(symmetricMidpoint(Q));
+  if (llt.info() != Eigen::Success)
+    return (nonneg(symmetricEigenvalueBounds(T).max_upper) * nonneg(symmetricEigenvalueBounds(Q).max_upper)).hi();
+  const Eigen::MatrixXd Lq = llt.matrixL();
+  IMatrix Li = IMatrix::Constant(k, k, Interval(0.0));
+  for (Eigen::Index c = 0; c < k; ++c)
+    for (Eigen::Index r = c; r < k; ++r) {
+      Interval s(r == c ? 1.0 : 0.0);
+      for (Eigen::Index j = c; j < r; ++j) s -= Interval(Lq(r, j)) * Li(j, c);
+      Li(r, c) = s / Interval(Lq(r, r));
+    }
+  const IMatrix Lqi = toInterval(Lq);
+  const double a = symmetricEigenvalueBounds(mul(mul(IMatrix(Lqi.transpose()), T), Lqi)).max_upper;
+  const double b = symmetricEigenvalueBounds(mul(mul(Li, Q), IMatrix(Li.transpose()))).max_upper;
+  return (nonneg(a) * nonneg(b)).hi();
+}
+
+// Each of a symmetric matrix's two enclosures of one entry met
+template <class S> MatX<S> symmetricMeet(MatX<S> A) {
+  for (Eigen::Index a = 0; a < A.rows(); ++a)
+    for (Eigen::Index b = a + 1; b < A.cols(); ++b) A(a, b) = A(b, a) = meet(A(a, b), A(b, a));
+  return A;
+}
+
+// The 3 x 3 forms of frozenInertiaBound's X_f, generic in S: with J_r the payload's Jacobian
+// without column e (all of it where r is every column), Y = N_s J_r^T, H = J_r Y and
+// P = m (I + m H)^-1, T = P Y^T P_c Y P and Q = J_r J_r^T, so that ||P_c^1/2 X_f||^2 =
+// lambda_max(T Q) (below).
+template <class S>
+void frozenPayloadForms(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<S>>& step,
+                        const VecX<S>& pi, const std::vector<int>& r, const MatX<S>& Ns, const VecX<S>& b, const S& d,
+                        MatX<S>& T, MatX<S>& Q) {
+  const MatX<S> J = payloadJacobian<S>(p, site, step, pi);
+  const Eigen::Index nr = static_cast<Eigen::Index>(r.size());
+  MatX<S> Jr(3, nr), Jrt(nr, 3);
+  for (Eigen::Index a = 0; a < nr; ++a)
+    for (Eigen::Index k = 0; k < 3; ++k) Jrt(a, k) = Jr(k, a) = J(k, r[static_cast<size_t>(a)]);
+  const MatX<S> Y = matMul(Ns, Jrt), Yt = Y.transpose();
+  const MatX<S> P = symmetricMeet(payloadP<S>(symmetricMeet(matMul(Jr, Y)), pi(p.uncertainty->payloadMass())));
+  MatX<S> K = matMul(Yt, Y);  // Y^T P Y, P = I + b b^T / d^2 (b empty: P = I)
+  if (b.size()) {
+    const MatX<S> yb = matMul(Yt, MatX<S>(b));
+    const S d2 = square(d);
+    for (Eigen::Index i = 0; i < 3; ++i)
+      for (Eigen::Index j = 0; j < 3; ++j) K(i, j) += yb(i, 0) * yb(j, 0) / d2;
+  }
+  T = symmetricMeet(matMul(matMul(P, symmetricMeet(K)), P));
+  Q = symmetricMeet(matMul(Jr, Jrt));
+}
+
+// alpha_M1 with the nominal inertia frozen (a point-mass payload the only uncertainty: M_pi =
+// M-bar + B B^T, B = m^1/2 J^T, X = M_pi^-1 B B^T). The square-root bounds (upperCore) give every
+// box whose own enclosures fail one value that does not shrink with it; this one does, and it
+// resolves the payload's mass and centre of mass inside the box, where they enter through 3 x 3
+// matrices only.
+// - Frozen M-bar. X_c is the inverse of the floating-point Cholesky factor of M-bar's centre,
+//   M_f = (X_c^T X_c)^-1 exactly, and E = X_c M-bar X_c^T - I over the box's angles (the affine
+//   form, met with its natural enclosure) has its eigenvalues in [-eps_lo, eps_hi], eps the
+//   larger: (1 - eps_lo) M_f <= M-bar <= (1 + eps) M_f, and so for the Schur complements on axis e
+//   (monotone, and exact on multiples): (1 - eps_lo) S_f <= S-bar <= (1 + eps) S_f, with
+//   S_f^-1 = N_s the (r, r) block of X_c^T X_c.
+// - Axis e. Where J's column e is 0 over the box (the payload on the last joint's axis), with
+//   M-bar = [A b; b^T d] (e last), S = S-bar + B_r B_r^T and P = I + b b^T / d^2,
+//   M_pi^-1 B = [S^-1 B_r; -b^T S^-1 B_r / d], so ||X|| = ||P^1/2 X_r||, X_r = S^-1 B_r B_r^T;
+//   elsewhere r is every axis and P = I.
+// - The perturbation. With S_f = L L^T, S-bar = L (I + E_s) L^T (-eps_lo I <= E_s <= eps I),
+//   W = L^-1 B_r, T0 = I + W W^T and T = T0 + E_s >= (1 - eps_lo) I: X_r - X_f = -S^-1 (S-bar -
+//   S_f) X_f = -L^-T T^-1 E_s T0^-1 W B_r^T with X_f = (S_f + B_r B_r^T)^-1 B_r B_r^T, and
+//   ||T0^-1 W|| = max s / (1 + s^2) <= 1/2, so
+//     ||X|| <= ||P^1/2 X_f|| + kappa ||B_r||,  kappa = (lambda_max(P) lambda_max(N_s))^1/2 eps / (2 (1 - eps_lo)).
+// - X_f = m N_s J_r^T (I + m H)^-1 J_r with H = J_r N_s J_r^T (Woodbury), so ||P^1/2 X_f||^2 =
+//   lambda_max(T Q) with T and Q of frozenPayloadForms (P from M-bar's b and d, which depend on the
+//   angles only): their mean-value forms over the box, met with IDual's enclosures, and
+//   lambdaMaxProduct. At a point (eps = 0) the bound is sigma_max(X) itself.
+// The payload's mass and centre of mass are then cut into cells, the worst first (its widest side
+// relative to the uncertainty set's), until every cell is at most `enough` (the quantity, not its
+// square), or `max_cells` cells are spent, or no cells can settle the box: the worst cell's bound
+// at its own centre (the angles alone) is above `enough` (tried at 1, 16 and 256 cells), or its
+// value at the centre of the box's angles is. Returns the worst cell's bound (+inf where eps_lo >=
+// 1 or no form is proved). On the PUMA's top boxes after 60 s (docs/bounds.md) it gives 13.02-13.3
+// where the square-root bounds gave 16.42.
+double frozenInertiaBound(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, double enough,
+                          int max_cells) {
+  const RobotModel& m = p.robot();
+  const PayloadSite& site = L.payload;
+  if (site.body < 0) return kInf;
+  const int n = L.n, pm = p.uncertainty->payloadMass();
+  const DualSlots slots = dualSlots(L, box);
+  if (slots.count > kMaxDual) return kInf;
+  try {
+    VecX<Interval> angles = box;  // M-bar's form over the angles only
+    for (int i = n; i < box.size(); ++i) angles(i) = Interval(box(i).lo());
+    const AffineMatrix A = affineMassForm(p, L, angles);
+    Congruence cg;
+    if (!congruenceOf(A.Gc, cg)) return kInf;
+    const IMatrix Mbox = meanValueForm(A.Gc, A.D, A.U);
+    IMatrix E = mul(mul(cg.X, A.Gc), cg.Xt);
+    for (size_t i = 0; i < A.D.size(); ++i)
+      if (!isZero(A.U(static_cast<Eigen::Index>(i)))) E += mul(mul(cg.X, A.D[i]), cg.Xt) * A.U(static_cast<Eigen::Index>(i));
+    const IMatrix En = mul(mul(cg.X, Mbox), cg.Xt);
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index b = 0; b < n; ++b) E(a, b) = meet(E(a, b), En(a, b)) - Interval(a == b ? 1.0 : 0.0);
+    const EigenvalueBounds eb = symmetricEigenvalueBounds(E);
+    const double eps_lo = std::max(0.0, -eb.min_lower), eps = std::max(eps_lo, eb.max_upper);
+    if (!(eps_lo < 1.0) || !std::isfinite(eps)) return kInf;
+    const IMatrix J = payloadJacobianOver(p, L, box);
+    int e = -1, zeros = 0;
+    for (int i = 0; i < n; ++i)
+      if (isZero(J(0, i)) && isZero(J(1, i)) && isZero(J(2, i))) {
+        e = i;
+        ++zeros;
+      }
+    if (zeros != 1) e = -1;
+    std::vector<int> r;
+    for (int i = 0; i < n; ++i)
+      if (i != e) r.push_back(i);
+    const Eigen::Index nr = static_cast<Eigen::Index>(r.size());
+    const IMatrix XtX = mul(cg.Xt, cg.X);
+    IMatrix Ns(nr, nr);
+    for (Eigen::Index a = 0; a < nr; ++a)
+      for (Eigen::Index b = 0; b < nr; ++b) Ns(a, b) = XtX(r[static_cast<size_t>(a)], r[static_cast<size_t>(b)]);
+    // b and d (P's) at the centre's angles and as duals over the box's: M-bar does not depend on
+    // the payload, so once for every cell
+    VecX<Interval> bC(e >= 0 ? nr : 0);
+    VecX<IDual> bD(bC.size());
+    Interval dC(1.0), lP(1.0);
+    IDual dD(Interval(1.0));
+    if (e >= 0) {
+      const Interval d = Mbox(e, e);
+      if (!(d.lo() > 0.0)) return kInf;
+      const Centred ct = centredOffsets(box);
+      VecX<Interval> qc = ct.C.head(n);
+      zeroInvariantAngles(L, qc);
+      const IMatrix Mc = massMatrixLean(m, jointSteps(m, qc, 1), nominalBodies<Interval>(m));
+      VecX<IDual> qd = dualsOver(box, slots).head(n);
+      zeroInvariantAngles(L, qd);
+      const MatX<IDual> MD = massMatrixLean(m, jointSteps(m, qd, 1), nominalBodies<IDual>(m));
+      Interval b2(0.0);
+      for (Eigen::Index a = 0; a < nr; ++a) {
+        const int ra = r[static_cast<size_t>(a)];
+        bC(a) = Mc(ra, e);
+        bD(a) = MD(ra, e);
+        b2 += sqr(Interval(Mbox(ra, e).mag()));
+      }
+      dC = Mc(e, e);
+      dD = MD(e, e);
+      lP = Interval(1.0) + b2 / sqr(Interval(d.lo()));  // lambda_max(P) over the box
+    }
+    const Interval kappa = sqrt_nonneg(lP * Interval(symmetricEigenvalueBounds(Ns).max_upper)) * Interval(eps) /
+                           (Interval(2.0) * (Interval(1.0) - Interval(eps_lo)));
+    MatX<IDual> NsD(nr, nr);
+    for (Eigen::Index a = 0; a < nr; ++a)
+      for (Eigen::Index b = 0; b < nr; ++b) NsD(a, b) = IDual(Ns(a, b));
+    // ||X|| <= lambda_max(T Q)^1/2 + kappa (m lambda_max(Q))^1/2
+    auto bound = [&](const IMatrix& T, const IMatrix& Q, double mass) {
+      const Interval lQ(std::max(0.0, symmetricEigenvalueBounds(Q).max_upper));
+      return sqrt_nonneg(Interval(lambdaMaxProduct(T, Q))) + kappa * sqrt_nonneg(Interval(mass) * lQ);
+    };
+    struct Cell {
+      VecX<Interval> b;
+      double upper, at_centre;  // the quantity's bound over the cell; the same bound at its centre
+    };
+    auto evaluate = [&](const VecX<Interval>& cb) -> Cell {
+      Cell c{cb, kInf, kInf};
+      try {
+        const Centred ct = centredOffsets(cb);
+        VecX<Interval> qc = ct.C.head(n);
+        zeroInvariantAngles(L, qc);
+        IMatrix Tc, Qc;
+        frozenPayloadForms<Interval>(p, site, jointSteps(m, qc, 1), VecX<Interval>(ct.C.tail(L.np)), r, Ns, bC, dC, Tc, Qc);
+        c.at_centre = bound(Tc, Qc, ct.C(n + L.nv + pm).hi()).hi();
+        const VecX<IDual> z = dualsOver(cb, slots);
+        VecX<IDual> qd = z.head(n);
+        zeroInvariantAngles(L, qd);
+        MatX<IDual> TD, QD;
+        frozenPayloadForms<IDual>(p, site, jointSteps(m, qd, 1), VecX<IDual>(z.tail(L.np)), r, NsD, bD, dD, TD, QD);
+        const SplitDual ts = splitDual(TD, slots), qs = splitDual(QD, slots);
+        IMatrix T = meanValueForm(Tc, ts.D, ct.T), Q = meanValueForm(Qc, qs.D, ct.T);
+        for (Eigen::Index a = 0; a < T.rows(); ++a)
+          for (Eigen::Index b = 0; b < T.cols(); ++b) {
+            T(a, b) = meet(T(a, b), ts.value(a, b));
+            Q(a, b) = meet(Q(a, b), qs.value(a, b));
+          }
+        c.upper = bound(T, Q, cb(n + L.nv + pm).hi()).hi();
+      } catch (const std::domain_error&) {  // a pivot not proved non-zero: +inf, to be cut
+      }
+      return c;
+    };
+    auto worse = [](const Cell& a, const Cell& b) { return a.upper < b.upper; };
+    std::priority_queue<Cell, std::vector<Cell>, decltype(worse)> cells(worse);
+    cells.push(evaluate(box));
+    const VecX<Interval>& U = p.uncertainty->box();
+    const int first = n + L.nv + pm;  // the payload's mass, then its centre of mass
+    int spent = 1, next_floor = 1;
+    while (spent < max_cells && !(cells.top().upper <= enough) && !(cells.top().at_centre > enough)) {
+      const Cell& top = cells.top();
+      if (spent >= next_floor) {  // the worst cell at its centre's parameters over the box's angles:
+        // above `enough`, no cells settle the box (its angles must be narrower). At 1, 16 and 256 cells.
+        VecX<Interval> pt = top.b;
+        for (int i = first; i < first + 4; ++i) pt(i) = Interval(top.b(i).mid());
+        ++spent;
+        next_floor *= 16;
+        if (!(evaluate(pt).upper <= enough)) break;
+      }
+      int dim = -1;
+      double w = 0.0;
+      for (int i = first; i < first + 4; ++i) {
+        const double wi = top.b(i).width() / std::max(U(i - n - L.nv).width(), 1e-300);
+        if (top.b(i).lo() < top.b(i).hi() && wi > w) {
+          w = wi;
+          dim = i;
+        }
+      }
+      if (dim < 0) break;
+      const double mid = top.b(dim).mid();
+      if (!(mid > top.b(dim).lo() && mid < top.b(dim).hi())) break;
+      VecX<Interval> lo = top.b, hi = top.b;
+      lo(dim) = Interval(top.b(dim).lo(), mid);
+      hi(dim) = Interval(mid, top.b(dim).hi());
+      cells.pop();
+      cells.push(evaluate(lo));
+      cells.push(evaluate(hi));
+      spent += 2;
+    }
+    return cells.top().upper;
   } catch (const std::domain_error&) {
   }
   return kInf;
@@ -4073,6 +4333,12 @@ double testing::payloadSchurFactor(const BoundsProblem& p, const VecX<Interval>&
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
   if (L.payload.body < 0 || box.size() != L.size()) return kInf;
   return cstab::payloadSchurFactor(p, L, box, payloadJacobianOver(p, L, box));  // the anonymous namespace's
+}
+
+double testing::frozenInertiaBound(const BoundsProblem& p, const VecX<Interval>& box, double enough, int max_cells) {
+  const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
+  if (L.payload.body < 0 || box.size() != L.size()) return kInf;
+  return cstab::frozenInertiaBound(p, L, box, enough, max_cells);
 }
 
 }  // namespace cstab

@@ -78,6 +78,10 @@ double payloadChordBound(const BoundsProblem& p, const VecX<Interval>& box);
 // is proved. Where the box's lightest mass is 0, 1 / (4 f) is a lower bound on the pencil
 // eigenvalue mu = lambda_min(S-bar, I + b b^T / d^2) over the box.
 double payloadSchurFactor(const BoundsProblem& p, const VecX<Interval>& box);
+// alpha_M1's frozen-inertia bound (frozenInertiaBound) over such a box: an upper bound on
+// sigma_max(X) over it, its payload cells cut until every one is at most `enough` or `max_cells`
+// are spent; +inf where none is formed or the payload is not the only uncertain body.
+double frozenInertiaBound(const BoundsProblem& p, const VecX<Interval>& box, double enough, int max_cells);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
