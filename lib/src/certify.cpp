@@ -1143,6 +1143,19 @@ bool congruenceOf(const IMatrix& M, Congruence& c) {
   return congruenceFrom(llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n)), c);
 }
 
+// X M X^T for every M of a box (Congruence c), M in Mbox and in Mc + sum_i D_i t_i (t in T): the
+// natural enclosure met with the mean-value one
+IMatrix congruentEnclosure(const Congruence& c, const IMatrix& Mc, const IMatrix& Mbox, const std::vector<IMatrix>& D,
+                           const VecX<Interval>& T) {
+  IMatrix A = mul(mul(c.X, Mbox), c.Xt);
+  IMatrix Amv = mul(mul(c.X, Mc), c.Xt);
+  for (size_t i = 0; i < D.size(); ++i)
+    if (!isZero(T(static_cast<Eigen::Index>(i)))) Amv += mul(mul(c.X, D[i]), c.Xt) * T(static_cast<Eigen::Index>(i));
+  for (Eigen::Index a = 0; a < A.rows(); ++a)
+    for (Eigen::Index b = 0; b < A.cols(); ++b) A(a, b) = meet(A(a, b), Amv(a, b));
+  return A;
+}
+
 // A lower bound on lambda_min of every symmetric M over a box, M in Mbox and in Mc + sum_i D_i t_i
 // (t in T), relative to the scale of each direction: for any non-singular point matrix X,
 // M = S A S^T with S = X^-1 and A = X M X^T, and by Ostrowski's theorem lambda_min(M) = theta
@@ -1155,15 +1168,9 @@ bool congruenceOf(const IMatrix& M, Congruence& c) {
 // theta), so it serves wide boxes; lambdaMaxSecondOrder serves narrow ones. Returns -inf if
 // no positive bound is formed.
 double lambdaMinRelative(const IMatrix& Mc, const IMatrix& Mbox, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
-  const Eigen::Index n = Mc.rows();
   Congruence c;
   if (!congruenceOf(Mc, c)) return -kInf;
-  IMatrix A = mul(mul(c.X, Mbox), c.Xt);  // the natural enclosure, met with the mean-value one
-  IMatrix Amv = mul(mul(c.X, Mc), c.Xt);
-  for (size_t i = 0; i < D.size(); ++i)
-    if (!isZero(T(i))) Amv += mul(mul(c.X, D[i]), c.Xt) * T(i);
-  for (Eigen::Index a = 0; a < n; ++a)
-    for (Eigen::Index b = 0; b < n; ++b) A(a, b) = meet(A(a, b), Amv(a, b));
+  const IMatrix A = congruentEnclosure(c, Mc, Mbox, D, T);
   const double lA = symmetricEigenvalueBounds(A).min_lower;  // proves X non-singular when > 0
   if (!(lA > 0.0)) return -kInf;
   return (Interval(lA) / Interval(c.lXX)).lo();
@@ -1217,6 +1224,17 @@ struct DualSlots {
 // an angle the quantity does not depend on (theta_1, theta_n of VariableLayout).
 bool constantIn(const VariableLayout& L, const VecX<Interval>& box, int i) {
   return box(i).lo() == box(i).hi() || (L.drop_first && i == 0) || (L.drop_last && i == L.n - 1);
+}
+// The widest angle of the box that is not constant in it (constantIn), or -1
+int widestFreeAngle(const VariableLayout& L, const VecX<Interval>& box) {
+  int widest = -1;
+  double w = -1.0;
+  for (int i = 0; i < L.n; ++i)
+    if (!constantIn(L, box, i) && box(i).width() > w) {
+      w = box(i).width();
+      widest = i;
+    }
+  return widest;
 }
 DualSlots dualSlots(const VariableLayout& L, const VecX<Interval>& box, bool all = false) {
   DualSlots S;
@@ -2791,14 +2809,7 @@ double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayou
     const double u = upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough, affine_m2);
     if (u <= enough) return u;
     const double f = frozenInertiaBound(p, L, box, enough, kFrozenCells);
-    if (split_dim && f < u) {
-      double w = -1.0;
-      for (int i = 0; i < L.n; ++i)
-        if (!constantIn(L, box, i) && box(i).width() > w) {
-          w = box(i).width();
-          *split_dim = i;
-        }
-    }
+    if (split_dim && f < u && widestFreeAngle(L, box) >= 0) *split_dim = widestFreeAngle(L, box);
     return tighter(u, f);
   }
   return upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough, affine_m2);
@@ -3366,12 +3377,8 @@ double frozenInertiaBound(const BoundsProblem& p, const VariableLayout& L, const
     Congruence cg;
     if (!congruenceOf(A.Gc, cg)) return kInf;
     const IMatrix Mbox = meanValueForm(A.Gc, A.D, A.U);
-    IMatrix E = mul(mul(cg.X, A.Gc), cg.Xt);
-    for (size_t i = 0; i < A.D.size(); ++i)
-      if (!isZero(A.U(static_cast<Eigen::Index>(i)))) E += mul(mul(cg.X, A.D[i]), cg.Xt) * A.U(static_cast<Eigen::Index>(i));
-    const IMatrix En = mul(mul(cg.X, Mbox), cg.Xt);
-    for (Eigen::Index a = 0; a < n; ++a)
-      for (Eigen::Index b = 0; b < n; ++b) E(a, b) = meet(E(a, b), En(a, b)) - Interval(a == b ? 1.0 : 0.0);
+    IMatrix E = congruentEnclosure(cg, A.Gc, Mbox, A.D, A.U);
+    for (Eigen::Index a = 0; a < n; ++a) E(a, a) -= Interval(1.0);
     const EigenvalueBounds eb = symmetricEigenvalueBounds(E);
     const double eps_lo = std::max(0.0, -eb.min_lower), eps = std::max(eps_lo, eb.max_upper);
     if (!(eps_lo < 1.0) || !std::isfinite(eps)) return kInf;
@@ -3744,15 +3751,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   // (the Panda's wide boxes, docs/bounds.md): split the widest free angle rather than one angle
   // again (the heap's widest side, -1, which takes the parameters too, did less: 338.96 against
   // 336.41 on the Panda in 300 s)
-  if (k == QuantityKind::AlphaM2 && split_dim && !(lam < 0.0)) {
-    double w = -1.0;
-    for (int i = 0; i < L.n; ++i) {
-      if (!constantIn(L, box, i) && box(i).width() > w) {
-        w = box(i).width();
-        *split_dim = i;
-      }
-    }
-  }
+  if (k == QuantityKind::AlphaM2 && split_dim && !(lam < 0.0) && widestFreeAngle(L, box) >= 0)
+    *split_dim = widestFreeAngle(L, box);
   if (k == QuantityKind::AlphaM2 && L.lambda_min_floor > 0.0) lam = tighter(lam, -L.lambda_min_floor);  // any box
   // lambda_min(M_pi) >= lambda_min(M-bar) >= lambda_min(K), where M's own bound and the floor are
   // unsettled and more than 1.25 times the centre's value: K is below M, so only a loose bound of
