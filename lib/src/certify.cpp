@@ -3181,6 +3181,18 @@ bool testing::schurComplementAbove(const Eigen::MatrixXd& M, Eigen::Index e, dou
 }
 namespace {
 
+// The one column of the payload's Jacobian (3 x n) that is exactly 0 over a box (the payload on
+// that joint's axis), or -1 where none or more than one is
+int onlyZeroColumn(const IMatrix& J) {
+  int e = -1, zeros = 0;
+  for (Eigen::Index i = 0; i < J.cols(); ++i)
+    if (isZero(J(0, i)) && isZero(J(1, i)) && isZero(J(2, i))) {
+      e = static_cast<int>(i);
+      ++zeros;
+    }
+  return zeros == 1 ? e : -1;
+}
+
 // The largest of a few fractions of a floating-point eigenvalue at which `proves` proves a lower
 // bound, or 0. 0.8 first, then 0.4 where it fails: a box that proves neither (all of the
 // Panda's in its first 10 s) pays two proofs, as before. Where 0.8 holds, 0.995 and then 0.95:
@@ -3208,13 +3220,8 @@ template <class Proves> double provedFraction(const Proves& proves) {
 // whose singular values s / (1 + s^2) are at most 1/2, so ||S^-1 B_r||^2 <= 1 / (4 lam).
 double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
   const Eigen::Index n = J.cols();
-  int e = -1, zeros = 0;
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (isZero(J(0, i)) && isZero(J(1, i)) && isZero(J(2, i))) {
-      e = static_cast<int>(i);
-      ++zeros;
-    }
-  if (zeros != 1) return kInf;
+  const int e = onlyZeroColumn(J);
+  if (e < 0) return kInf;
   const VecX<Interval> light = lightestMasses(p, L, box);
   const DualSlots slots = dualSlots(L, light);
   if (slots.count > kMaxDual) return kInf;
@@ -3383,13 +3390,7 @@ double frozenInertiaBound(const BoundsProblem& p, const VariableLayout& L, const
     const double eps_lo = std::max(0.0, -eb.min_lower), eps = std::max(eps_lo, eb.max_upper);
     if (!(eps_lo < 1.0) || !std::isfinite(eps)) return kInf;
     const IMatrix J = payloadJacobianOver(p, L, box);
-    int e = -1, zeros = 0;
-    for (int i = 0; i < n; ++i)
-      if (isZero(J(0, i)) && isZero(J(1, i)) && isZero(J(2, i))) {
-        e = i;
-        ++zeros;
-      }
-    if (zeros != 1) e = -1;
+    const int e = onlyZeroColumn(J);
     std::vector<int> r;
     for (int i = 0; i < n; ++i)
       if (i != e) r.push_back(i);
@@ -3404,16 +3405,18 @@ double frozenInertiaBound(const BoundsProblem& p, const VariableLayout& L, const
     VecX<IDual> bD(bC.size());
     Interval dC(1.0), lP(1.0);
     IDual dD(Interval(1.0));
+    // the angles are the box's in every cell: their steps at the centre and as duals, once
+    VecX<Interval> qc = centredOffsets(box).C.head(n);
+    zeroInvariantAngles(L, qc);
+    const std::vector<RelFrame<Interval>> stepC = jointSteps(m, qc, 1);
+    VecX<IDual> qd = dualsOver(box, slots).head(n);
+    zeroInvariantAngles(L, qd);
+    const std::vector<RelFrame<IDual>> stepD = jointSteps(m, qd, 1);
     if (e >= 0) {
       const Interval d = Mbox(e, e);
       if (!(d.lo() > 0.0)) return kInf;
-      const Centred ct = centredOffsets(box);
-      VecX<Interval> qc = ct.C.head(n);
-      zeroInvariantAngles(L, qc);
-      const IMatrix Mc = massMatrixLean(m, jointSteps(m, qc, 1), nominalBodies<Interval>(m));
-      VecX<IDual> qd = dualsOver(box, slots).head(n);
-      zeroInvariantAngles(L, qd);
-      const MatX<IDual> MD = massMatrixLean(m, jointSteps(m, qd, 1), nominalBodies<IDual>(m));
+      const IMatrix Mc = massMatrixLean(m, stepC, nominalBodies<Interval>(m));
+      const MatX<IDual> MD = massMatrixLean(m, stepD, nominalBodies<IDual>(m));
       Interval b2(0.0);
       for (Eigen::Index a = 0; a < nr; ++a) {
         const int ra = r[static_cast<size_t>(a)];
@@ -3442,23 +3445,20 @@ double frozenInertiaBound(const BoundsProblem& p, const VariableLayout& L, const
     auto evaluate = [&](const VecX<Interval>& cb) -> Cell {
       Cell c{cb, kInf, kInf};
       try {
-        const Centred ct = centredOffsets(cb);
-        VecX<Interval> qc = ct.C.head(n);
-        zeroInvariantAngles(L, qc);
+        const VecX<Interval> pc = centredOffsets(cb).C.tail(L.np);
         IMatrix Tc, Qc;
-        frozenPayloadForms<Interval>(p, site, jointSteps(m, qc, 1), VecX<Interval>(ct.C.tail(L.np)), r, Ns, bC, dC, Tc, Qc);
-        c.at_centre = bound(Tc, Qc, ct.C(n + L.nv + pm).hi()).hi();
+        frozenPayloadForms<Interval>(p, site, stepC, pc, r, Ns, bC, dC, Tc, Qc);
+        c.at_centre = bound(Tc, Qc, pc(pm).hi()).hi();
         const VecX<IDual> z = dualsOver(cb, slots);
-        VecX<IDual> qd = z.head(n);
-        zeroInvariantAngles(L, qd);
         MatX<IDual> TD, QD;
-        frozenPayloadForms<IDual>(p, site, jointSteps(m, qd, 1), VecX<IDual>(z.tail(L.np)), r, NsD, bD, dD, TD, QD);
-        const SplitDual ts = splitDual(TD, slots), qs = splitDual(QD, slots);
-        IMatrix T = meanValueForm(Tc, ts.D, ct.T), Q = meanValueForm(Qc, qs.D, ct.T);
+        frozenPayloadForms<IDual>(p, site, stepD, VecX<IDual>(z.tail(L.np)), r, NsD, bD, dD, TD, QD);
+        meetMeanValue(TD, Tc, z);
+        meetMeanValue(QD, Qc, z);
+        IMatrix T(TD.rows(), TD.cols()), Q(QD.rows(), QD.cols());
         for (Eigen::Index a = 0; a < T.rows(); ++a)
           for (Eigen::Index b = 0; b < T.cols(); ++b) {
-            T(a, b) = meet(T(a, b), ts.value(a, b));
-            Q(a, b) = meet(Q(a, b), qs.value(a, b));
+            T(a, b) = TD(a, b).v;
+            Q(a, b) = QD(a, b).v;
           }
         c.upper = bound(T, Q, cb(n + L.nv + pm).hi()).hi();
       } catch (const std::domain_error&) {  // a pivot not proved non-zero: +inf, to be cut
