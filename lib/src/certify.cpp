@@ -2809,7 +2809,8 @@ double upperUnshrunk(const BoundsProblem& p, QuantityKind k, const VariableLayou
     const double u = upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough, affine_m2);
     if (u <= enough) return u;
     const double f = frozenInertiaBound(p, L, box, enough, kFrozenCells);
-    if (split_dim && f < u && widestFreeAngle(L, box) >= 0) *split_dim = widestFreeAngle(L, box);
+    const int widest = widestFreeAngle(L, box);
+    if (split_dim && f < u && widest >= 0) *split_dim = widest;
     return tighter(u, f);
   }
   return upperUnshrunkAt(p, k, L, box, second_order, split_dim, enough, affine_m2);
@@ -3454,12 +3455,8 @@ double frozenInertiaBound(const BoundsProblem& p, const VariableLayout& L, const
         frozenPayloadForms<IDual>(p, site, stepD, VecX<IDual>(z.tail(L.np)), r, NsD, bD, dD, TD, QD);
         meetMeanValue(TD, Tc, z);
         meetMeanValue(QD, Qc, z);
-        IMatrix T(TD.rows(), TD.cols()), Q(QD.rows(), QD.cols());
-        for (Eigen::Index a = 0; a < T.rows(); ++a)
-          for (Eigen::Index b = 0; b < T.cols(); ++b) {
-            T(a, b) = TD(a, b).v;
-            Q(a, b) = QD(a, b).v;
-          }
+        const auto value = [](const IDual& x) { return x.v; };
+        const IMatrix T = TD.unaryExpr(value), Q = QD.unaryExpr(value);
         c.upper = bound(T, Q, cb(n + L.nv + pm).hi()).hi();
       } catch (const std::domain_error&) {  // a pivot not proved non-zero: +inf, to be cut
       }
@@ -3751,8 +3748,10 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
   // (the Panda's wide boxes, docs/bounds.md): split the widest free angle rather than one angle
   // again (the heap's widest side, -1, which takes the parameters too, did less: 338.96 against
   // 336.41 on the Panda in 300 s)
-  if (k == QuantityKind::AlphaM2 && split_dim && !(lam < 0.0) && widestFreeAngle(L, box) >= 0)
-    *split_dim = widestFreeAngle(L, box);
+  if (k == QuantityKind::AlphaM2 && split_dim && !(lam < 0.0)) {
+    const int widest = widestFreeAngle(L, box);
+    if (widest >= 0) *split_dim = widest;
+  }
   if (k == QuantityKind::AlphaM2 && L.lambda_min_floor > 0.0) lam = tighter(lam, -L.lambda_min_floor);  // any box
   // lambda_min(M_pi) >= lambda_min(M-bar) >= lambda_min(K), where M's own bound and the floor are
   // unsettled and more than 1.25 times the centre's value: K is below M, so only a loose bound of
