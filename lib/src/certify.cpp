@@ -105,6 +105,7 @@ double tighter(double a, double b) { return std::isnan(a) ? b : std::isnan(b) ? 
 inline double square(double x) { return x * x; }
 inline Interval square(const Interval& x) { return sqr(x); }  // non-negative, tighter than x * x
 inline IDual square(const IDual& x) { return sqr(x); }
+inline IAffine square(const IAffine& x) { return sqr(x); }
 
 template <class S> MatX<S> gram(const MatX<S>& A) {  // A^T A
   MatX<S> G(A.cols(), A.cols());
@@ -436,42 +437,12 @@ namespace {
 // makes every rotation carry the uncertainty of all joints before it and every lever arm the
 // distance from the base, while in body j's frame column j only involves the joints between i
 // and n, with short lever arms. This is what makes the enclosures of M tight enough for the
-// 3- to 7-joint arms. The composite of bodies k >= j is carried inwards joint by joint; joints
-// i < j are reached by the relative transform body i -> body j, inverted.
-template <class S>
-MatX<S> massMatrixLocal(const RobotModel& m, const std::vector<RelFrame<S>>& step, const std::vector<BodyParams<S>>& bodies) {
-  const int n = m.dof();
-  const std::vector<BodyParams<S>> comp = compositeInwards(step, bodies);  // bodies j..n-1 in body j's frame
-  const Mat3<S> I3 = detail::cast3<S>(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
-  std::vector<Vec3<S>> z(n), o(n);
-  MatX<S> M(n, n);
-  for (int j = 0; j < n; ++j) {
-    const Mat3<S> H = detail::skew(comp[j].h);  // [[I_O, [h]x], [[h]x^T, m 1]], already in body j's frame
-    Mat6<S> Ic;
-    Ic.template topLeftCorner<3, 3>() = comp[j].I_O;
-    Ic.template topRightCorner<3, 3>() = H;
-    Ic.template bottomLeftCorner<3, 3>() = Mat3<S>(H.transpose());
-    Ic.template bottomRightCorner<3, 3>() = I3 * comp[j].m;
-    axesInFrame(m, step, j, z, o);  // joints i <= j in body j's frame
-    const Vec6<S> Sj = detail::motionVector(m.joints[j].kind, z[j], o[j]);
-    const Vec6<S> F = Ic * Sj;
-    M(j, j) = detail::dot6(Sj, F);
-    for (int i = j - 1; i >= 0; --i) {
-      M(i, j) = detail::dot6(detail::motionVector(m.joints[i].kind, z[i], o[i]), F);
-      M(j, i) = M(i, j);
-    }
-  }
-  return M;
-}
-template <class S>
-MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector<BodyParams<S>>& bodies) {
-  return massMatrixLocal(m, jointSteps(m, q, 1), bodies);  // M never needs body 0 in the base
-}
-
-// massMatrixLocal's sums with fewer operations, for alpha_M's enclosure (its affine form,
-// affineMassForm, and IDual's, where that form's remainder dominates): these two CRBAs were most
-// of alpha_M's time on the Panda. The same quantities in the same frames, by identities exact
-// in real arithmetic:
+// 3- to 7-joint arms. The composite of bodies k >= j is carried inwards joint by joint, and the
+// axes of joints i < j into body j's frame one step per column.
+// The sums take few operations (these CRBAs were most of alpha_M's time on the Panda, and
+// IDual's products in the 6 x 6 form used before for the other quantities a quarter of the
+// PUMA's alpha_M1): the same quantities in the same frames, by identities exact in real
+// arithmetic:
 // - a body moved by (R, p) (transformParams): with h = R h_0 and [a]x [b]x = b a^T - (a . b) 1,
 //     I_O' = R I_O R^T + m (|p|^2 1 - p p^T) + 2 (p . h) 1 - (h p^T + p h^T),
 //   its symmetric half only, the diagonal without the cancelling squares (u, v the other axes):
@@ -487,7 +458,7 @@ template <class S> BodyParams<S> movedBody(const BodyParams<S>& b, const Mat3<S>
   const Mat3<S> T = detail::mul(R, b.I_O);
   for (int a = 0; a < 3; ++a) {
     const int u = (a + 1) % 3, v = (a + 2) % 3;
-    r.I_O(a, a) = T(a, 0) * R(a, 0) + T(a, 1) * R(a, 1) + T(a, 2) * R(a, 2) + b.m * (sqr(p(u)) + sqr(p(v))) +
+    r.I_O(a, a) = T(a, 0) * R(a, 0) + T(a, 1) * R(a, 1) + T(a, 2) * R(a, 2) + b.m * (square(p(u)) + square(p(v))) +
                   S(2.0) * (p(u) * h(u) + p(v) * h(v));
     for (int c = a + 1; c < 3; ++c) {
       r.I_O(a, c) = T(a, 0) * R(c, 0) + T(a, 1) * R(c, 1) + T(a, 2) * R(c, 2) - b.m * (p(a) * p(c)) - (h(a) * p(c) + p(a) * h(c));
@@ -502,7 +473,7 @@ template <class S> Vec3<S> transposeTimes(const Mat3<S>& R, const Vec3<S>& x) { 
   return y;
 }
 template <class S>
-MatX<S> massMatrixLean(const RobotModel& m, const std::vector<RelFrame<S>>& step, const std::vector<BodyParams<S>>& bodies) {
+MatX<S> massMatrixLocal(const RobotModel& m, const std::vector<RelFrame<S>>& step, const std::vector<BodyParams<S>>& bodies) {
   const int n = m.dof();
   std::vector<BodyParams<S>> comp(static_cast<size_t>(n));  // bodies j..n-1 in body j's frame
   comp[n - 1] = bodies[n - 1];
@@ -529,6 +500,11 @@ MatX<S> massMatrixLean(const RobotModel& m, const std::vector<RelFrame<S>>& step
     }
   }
   return M;
+}
+
+template <class S>
+MatX<S> massMatrixLocal(const RobotModel& m, const VecX<S>& q, const std::vector<BodyParams<S>>& bodies) {
+  return massMatrixLocal(m, jointSteps(m, q, 1), bodies);  // M never needs body 0 in the base
 }
 
 // The task Jacobian with both row blocks [v; w] expressed in the frame of body k instead of the
@@ -1315,10 +1291,10 @@ struct AffineMatrix {
 };
 }  // namespace
 MatX<IAffine> testing::massMatrixAffine(const RobotModel& m, const VecX<IAffine>& q) {
-  return cstab::massMatrixLean(m, jointSteps(m, q, 1), nominalBodies<IAffine>(m));
+  return cstab::massMatrixLocal(m, jointSteps(m, q, 1), nominalBodies<IAffine>(m));
 }
 MatX<IDual> testing::massMatrixDual(const RobotModel& m, const VecX<IDual>& q) {
-  return cstab::massMatrixLean(m, jointSteps(m, q, 1), nominalBodies<IDual>(m));
+  return cstab::massMatrixLocal(m, jointSteps(m, q, 1), nominalBodies<IDual>(m));
 }
 namespace {
 // M-bar over the box in affine form; with payload_delta, M_pi - M-bar at the box's parameters
@@ -1343,7 +1319,7 @@ AffineMatrix affineMassForm(const BoundsProblem& p, const VariableLayout& L, con
   } else {
     bodies = nominalBodies<IAffine>(m);
   }
-  const MatX<IAffine> G = massMatrixLean(m, step, bodies);
+  const MatX<IAffine> G = massMatrixLocal(m, step, bodies);
   const Eigen::Index n = G.rows();
   AffineMatrix out{IMatrix(n, n), std::vector<IMatrix>(N, IMatrix::Constant(n, n, Interval(0.0))), VecX<Interval>(N)};
   for (int i = 0; i < N; ++i) out.U(i) = S.slot[i] < 0 ? Interval(0.0) : Interval(-1.0, 1.0);
@@ -3416,8 +3392,8 @@ double frozenInertiaBound(const BoundsProblem& p, const VariableLayout& L, const
     if (e >= 0) {
       const Interval d = Mbox(e, e);
       if (!(d.lo() > 0.0)) return kInf;
-      const IMatrix Mc = massMatrixLean(m, stepC, nominalBodies<Interval>(m));
-      const MatX<IDual> MD = massMatrixLean(m, stepD, nominalBodies<IDual>(m));
+      const IMatrix Mc = massMatrixLocal(m, stepC, nominalBodies<Interval>(m));
+      const MatX<IDual> MD = massMatrixLocal(m, stepD, nominalBodies<IDual>(m));
       Interval b2(0.0);
       for (Eigen::Index a = 0; a < nr; ++a) {
         const int ra = r[static_cast<size_t>(a)];
@@ -3584,9 +3560,9 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           for (Eigen::Index b = 0; b < n; ++b) rmax = std::max(rmax, A.Gc(a, b).rad());
         if (rmax > smax) {
           const DualSlots slots = dualSlots(L, box);
-          VecX<IDual> qd = dualsOver(box, slots).head(L.n);  // G = M-bar, in massMatrixLean's fewer operations
+          VecX<IDual> qd = dualsOver(box, slots).head(L.n);  // G = M-bar
           zeroInvariantAngles(L, qd);
-          const SplitDual GD = splitDual(massMatrixLean(p.robot(), jointSteps(p.robot(), qd, 1), nominalBodies<IDual>(p.robot())), slots);
+          const SplitDual GD = splitDual(massMatrixLocal(p.robot(), jointSteps(p.robot(), qd, 1), nominalBodies<IDual>(p.robot())), slots);
           lam = tighter(lam, symmetricEigenvalueBounds(GD.value).max_upper);
           const Smear smear = largestSmear(GD.D, sideWidths(box));
           if (smear.side >= 0) *split_dim = smear.side;
