@@ -1291,10 +1291,10 @@ struct AffineMatrix {
 };
 }  // namespace
 MatX<IAffine> testing::massMatrixAffine(const RobotModel& m, const VecX<IAffine>& q) {
-  return cstab::massMatrixLocal(m, jointSteps(m, q, 1), nominalBodies<IAffine>(m));
+  return cstab::massMatrixLocal(m, q, nominalBodies<IAffine>(m));
 }
 MatX<IDual> testing::massMatrixDual(const RobotModel& m, const VecX<IDual>& q) {
-  return cstab::massMatrixLocal(m, jointSteps(m, q, 1), nominalBodies<IDual>(m));
+  return cstab::massMatrixLocal(m, q, nominalBodies<IDual>(m));
 }
 namespace {
 // M-bar over the box in affine form; with payload_delta, M_pi - M-bar at the box's parameters
@@ -2983,7 +2983,7 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
   VecX<Interval> qc = centredOffsets(box).C.head(L.n);
   zeroInvariantAngles(L, qc);
   try {
-    if (!(symmetricEigenvalueBounds(massMatrixLocal(m, jointSteps(m, qc, 1), nominalBodies<Interval>(m))).min_lower > 0.0))
+    if (!(symmetricEigenvalueBounds(massMatrixLocal(m, qc, nominalBodies<Interval>(m))).min_lower > 0.0))
       return kInf;
     IMatrix Mbar;  // over the box: the mean-value enclosure where it is tighter (meetMeanValue)
     {
@@ -2992,8 +2992,8 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
         const VecX<IDual> Z = dualsOver(box, slots);
         VecX<IDual> qd = Z.head(L.n);
         zeroInvariantAngles(L, qd);
-        MatX<IDual> Md = massMatrixLocal(m, jointSteps(m, qd, 1), nominalBodies<IDual>(m));
-        meetMeanValue(Md, massMatrixLocal(m, jointSteps(m, qc, 1), nominalBodies<Interval>(m)), Z);
+        MatX<IDual> Md = massMatrixLocal(m, qd, nominalBodies<IDual>(m));
+        meetMeanValue(Md, massMatrixLocal(m, qc, nominalBodies<Interval>(m)), Z);
         Mbar = Md.unaryExpr([](const IDual& x) { return x.v; });
         // the variable that smears M-bar most against its diagonal (where the solve fails, the
         // side to split; cf. alpha_M2's in upperCore)
@@ -3011,7 +3011,7 @@ double payloadMassTerm(const BoundsProblem& p, const VariableLayout& L, const Pa
           }
         }
       } else {
-        Mbar = massMatrixLocal(m, jointSteps(m, q, 1), nominalBodies<Interval>(m));
+        Mbar = massMatrixLocal(m, q, nominalBodies<Interval>(m));
       }
     }
     const PayloadWoodbury<Interval> w = payloadWoodbury<Interval>(p, site, jointSteps(m, q, 1), VecX<Interval>(box.tail(L.np)), Mbar);
@@ -3085,11 +3085,11 @@ double rotationalLambdaMin(const BoundsProblem& p, const VariableLayout& L, cons
   try {
     VecX<IDual> qd = dualsOver(qbox, slots);
     zeroInvariantAngles(L, qd);
-    const SplitDual KD = splitDual(massMatrixLocal(m, jointSteps(m, qd, 1), rotationalBodies<IDual>(L)), slots);
+    const SplitDual KD = splitDual(massMatrixLocal(m, qd, rotationalBodies<IDual>(L)), slots);
     const Centred ct = centredOffsets(qbox);
     VecX<Interval> qc = ct.C;
     zeroInvariantAngles(L, qc);
-    const IMatrix Kc = massMatrixLocal(m, jointSteps(m, qc, 1), rotationalBodies<Interval>(L));
+    const IMatrix Kc = massMatrixLocal(m, qc, rotationalBodies<Interval>(L));
     double lb = lambdaMinRelative(Kc, KD.value, KD.D, ct.T);
     try {
       lb = std::max(lb, lambdaMinRelativeSecondOrder(Kc, KD.D, ct.T));
