@@ -1821,6 +1821,81 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
   }
 }
 
+TEST_CASE("the chain's pencil floor without the payload's axis holds at sampled configurations", "[bounds][soundness]") {
+  // chainLambdaMinFloor with a corner d >= M-bar's d = M_ee at every theta proves K - mu diag(1, ..,
+  // w, .., 1) >= 0 with w >= d / (d + mu) on axis e, hence S-bar >= mu (I + b b^T / d^2), which
+  // alpha_M1's Schur form takes as 1 / (4 mu). Checked at random configurations of the joint
+  // limits against both, with M-bar and K built here in floating point; on the Panda (a small
+  // wrist inertia d) against the factor (1 + ||b||^2 / d^2) / lambda_min that it replaces
+  auto lmin = [](const Eigen::MatrixXd& A) { return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues()(0); };
+  for (const char* file : {"data/problems/panda.yaml", "data/problems/puma560.yaml"}) {
+    const Setup s(file);
+    const int n = s.m.dof(), e = n - 1;
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM1);
+    const VecX<Interval> lim = Workspace(s.m, WorkspaceSpec{}, "limits").limitBox();
+    // the last axis's d is its body's inertia about it, the same at every theta
+    Eigen::VectorXd q0(n);
+    for (int i = 0; i < n; ++i) q0(i) = lim(i).mid();
+    const double d = massMatrix(s.m, forwardKinematics<double>(s.m, q0))(e, e);
+    const double mu = chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd, e, d * (1.0 + 1e-12));
+    const double plain = chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd, e);
+    REQUIRE(mu > 0.0);
+    std::mt19937 rng(113);
+    double pencil = std::numeric_limits<double>::infinity(), k_form = pencil, d_spread = 0.0;
+    std::vector<double> gains;
+    for (int t = 0; t < 3000; ++t) {
+      Eigen::VectorXd q(n);
+      for (int i = 0; i < n; ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
+      const ChainFrames<double> f = forwardKinematics<double>(s.m, q);
+      const Eigen::MatrixXd M = massMatrix(s.m, f), K = rotationalMassMatrix(s.m, f);
+      d_spread = std::max(d_spread, std::fabs(M(e, e) - d) / d);
+      const Eigen::VectorXd b = M.col(e).head(e);
+      const Eigen::MatrixXd S = M.topLeftCorner(e, e) - b * b.transpose() / M(e, e);
+      const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(e, e) + b * b.transpose() / (M(e, e) * M(e, e));
+      pencil = std::min(pencil, Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(S, P).eigenvalues()(0));
+      Eigen::MatrixXd Kw = K;  // K - mu diag(1, .., w, .., 1), what the recursion proves, relative to mu
+      Kw.diagonal().array() -= mu;
+      Kw(e, e) += mu - mu * d / (d + mu);
+      k_form = std::min(k_form, lmin(Kw) / mu);
+      // the floor's factor against the one it replaces: (1 + ||b||^2 / d^2) / plain over 1 / mu
+      gains.push_back((1.0 + b.squaredNorm() / (M(e, e) * M(e, e))) * mu / plain);
+    }
+    std::sort(gains.begin(), gains.end());
+    const double gain = gains[gains.size() / 2];  // the median
+    INFO(file << ": pencil floor " << mu << ", sampled pencil eigenvalue " << pencil << ", least lambda_min(K - mu W) / mu "
+              << k_form << ", plain floor " << plain << ", median factor ratio " << gain << " (least " << gains.front() << ")" << ", d spread " << d_spread);
+    CHECK(d_spread < 1e-9);
+    CHECK(mu <= pencil);
+    CHECK(k_form >= -1e-9);
+    if (std::string(file) == "data/problems/panda.yaml") {
+      CHECK(mu >= 0.5 * pencil);
+      CHECK(gain >= 2.5);  // 3.5 (the least 1.09, where b is small)
+    } else {
+      CHECK(mu >= 0.8 * pencil);
+    }
+  }
+  {  // parallel axes: K = [[I_1 + I_2, I_2], [I_2, I_2]] is constant and the recursion exact, so
+     // the floor is the largest mu with K - mu diag(1, d / (d + mu)) >= 0, found here by bisection
+     // in floating point (d M-bar's corner, with the point masses)
+    const Setup s("data/problems/planar2r.yaml");
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM1);
+    const double I1 = s.m.joints[0].body.inertia(2, 2), I2 = s.m.joints[1].body.inertia(2, 2);
+    const double d = massMatrix(s.m, forwardKinematics<double>(s.m, Eigen::VectorXd::Zero(2)))(1, 1);
+    REQUIRE(d > I2);
+    auto psd = [&](double mu) {
+      Eigen::Matrix2d K;
+      K << I1 + I2 - mu, I2, I2, I2 - mu * d / (d + mu);
+      return K(1, 1) > 0.0 && K.determinant() >= 0.0;
+    };
+    double lo = 0.0, hi = I1 + I2;
+    for (int it = 0; it < 200; ++it) (psd(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    const double mu = chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd, 1, d);
+    INFO("planar 2R: pencil floor " << mu << ", closed form " << lo << ", plain " << chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd, 1));
+    CHECK(mu <= lo);
+    CHECK(mu == Approx(lo).epsilon(1e-7));
+  }
+}
+
 TEST_CASE("the chain's floor on a box of angles holds at sampled configurations of the box and is tighter on narrow ones",
           "[bounds][soundness]") {
   // chainLambdaMinOnBox keeps a joint's anisotropy over a narrow range of its angle: checked

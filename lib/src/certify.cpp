@@ -1373,7 +1373,7 @@ SplitDual splitDual(const MatX<IDual>& GD, const DualSlots& S) {
 // choice, and a large delta that serves it (the next axis perpendicular to a) leaves beta = tau -
 // delta, along a, far below what the joints further in can make up for.
 bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, double lam, int free_axis = -1,
-                     const VecX<Interval>* angles = nullptr, int scan = 257, double cap = kInf) {
+                     const VecX<Interval>* angles = nullptr, int scan = 257, double cap = kInf, double free_weight = 0.0) {
   const int n = m.dof();
   IMatrix P = IMatrix::Constant(3, 3, Interval(0.0));
   for (int k = n - 1; k >= 0; --k) {
@@ -1381,7 +1381,7 @@ bool chainFloorHolds(const RobotModel& m, const std::vector<IMatrix>& inertia, d
     const IMatrix a = toInterval(Eigen::MatrixXd(ad));
     const IMatrix Q = P + inertia[static_cast<size_t>(k)];
     const IMatrix Qa = mul(Q, a);
-    const Interval d = a(0, 0) * Qa(0, 0) + a(1, 0) * Qa(1, 0) + a(2, 0) * Qa(2, 0) - Interval(k == free_axis ? 0.0 : lam);
+    const Interval d = a(0, 0) * Qa(0, 0) + a(1, 0) * Qa(1, 0) + a(2, 0) * Qa(2, 0) - Interval(lam) * Interval(k == free_axis ? free_weight : 1.0);
     if (!(d.lo() > 0.0)) return false;
     if (k == 0) return true;
     IMatrix T(3, 3);
@@ -1532,7 +1532,7 @@ bool chainAxesExact(const RobotModel& m) {
 }  // namespace
 
 double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias, bool inertias_psd,
-                           int free_axis) try {
+                           int free_axis, double corner) try {
   const int n = m.dof();
   if (n == 0 || static_cast<int>(central_inertias.size()) != n || free_axis >= n || (free_axis >= 0 && n < 2)) return 0.0;
   if (!chainAxesExact(m)) return 0.0;
@@ -1570,7 +1570,9 @@ double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>
     for (double cap : {0.1, 0.2, 0.3, 0.5, 1.0, 2.0, kInf}) {
       auto holds = [&](double lam) {
         try {
-          return chainFloorHolds(m, I, lam, free_axis, nullptr, 257, cap);
+          // the pencil's weight d / (d + lam) on the free axis, rounded up (it grows with d)
+          const double w = corner > 0.0 ? (Interval(corner) / (Interval(corner) + Interval(lam))).hi() : 0.0;
+          return chainFloorHolds(m, I, lam, free_axis, nullptr, 257, cap, w);
         } catch (const std::domain_error&) {
           return false;
         }
@@ -3229,7 +3231,12 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     };
     // S-bar >= schur_floor I at every theta (chainLambdaMinFloor without axis e, on K <= M-bar; the
     // complement is monotone): a bound on boxes of any width, the relative ones below on narrow boxes
-    const double floored = L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor, true) : kInf;
+    double floored = L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor, true) : kInf;
+    // and S-bar >= mu P at every theta of the joint limits (the pencil form below, from the chain:
+    // no factor (1 + ||b||^2 / d^2), which is large where d is a small wrist inertia: about 20 on
+    // the Panda's boxes, where the floor's factor was then 16 times the pencil's)
+    if (L.schur_axis == e && L.schur_pencil_floor > 0.0)
+      floored = std::min(floored, (Interval(0.25) / Interval(L.schur_pencil_floor)).hi());
     const bool light_is_nominal = mpiIsNominal(p, L, light);  // then the relative bounds prove S-bar >= lam
     auto proves = [&](double lam, bool pencil) { return schurComplementAbove(Mc, Mbox, DM, ct.T, e, d, lam, pencil); };
     // The pencil: ||M_pi^-1 B||^2 = ||P^1/2 S^-1 B_r||^2, and where S >= mu P (P^-1/2 S P^-1/2 >=
@@ -3817,19 +3824,36 @@ BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX
   return withSpeeds(p, L, box, inside ? BoxClass::Inside : BoxClass::Boundary);
 }
 
-QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt) {
-  const auto t0 = Clock::now();
-  VariableLayout L = layoutOf(p, k);
+// The chain's floors (chainLambdaMinFloor) that alpha_M2's and alpha_M1's enclosures use, once per
+// run: a bisection of passes along the chain each, about 90 ms on the Panda, too costly for
+// layoutOf's per-point callers. Where the bodies below M_pi are known (layoutOf).
+namespace {
+void addChainFloors(const BoundsProblem& p, QuantityKind k, VariableLayout& L) {
   if ((k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaM1) && !L.rotational_inertias.empty()) {
-    // the bodies below M_pi are known (layoutOf): the chain's floor, once per run (a bisection of
-    // passes along the chain, about 10 ms on the Panda: too costly for layoutOf's per-point
-    // callers), where it beats globalLambdaMin's
+    // where it beats globalLambdaMin's
     L.lambda_min_floor = std::max(L.lambda_min_floor, chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd));
     if (k == QuantityKind::AlphaM1 && L.payload.body >= 0) {  // for payloadSchurFactor's axis
       L.schur_axis = L.payload.body;
       L.schur_floor = chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd, L.schur_axis);
+      // the pencil's floor, with M-bar's corner d at its upper end over the joint limits (exact
+      // where the axis is the last: its body's inertia about it, the same at every theta)
+      try {
+        VecX<Interval> q(L.n);
+        for (int i = 0; i < L.n; ++i) q(i) = Interval(p.robot().joints[static_cast<size_t>(i)].lower, p.robot().joints[static_cast<size_t>(i)].upper);
+        const double d_hi = massMatrixLocal(p.robot(), q, bodiesBelowMpi(p))(L.schur_axis, L.schur_axis).hi();
+        if (d_hi > 0.0 && std::isfinite(d_hi))
+          L.schur_pencil_floor = chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd, L.schur_axis, d_hi);
+      } catch (const std::domain_error&) {
+      }
     }
   }
+}
+}  // namespace
+
+QuantityResult certifyQuantity(const BoundsProblem& p, QuantityKind k, const CertifyOptions& opt) {
+  const auto t0 = Clock::now();
+  VariableLayout L = layoutOf(p, k);
+  addChainFloors(p, k, L);
   QuantityResult res;
   res.key = quantityKey(k);
   if ((k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaDC) && !p.uncertain()) {

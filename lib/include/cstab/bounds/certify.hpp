@@ -155,6 +155,9 @@ struct VariableLayout {
   // (chainLambdaMinFloor; 0 for none), for the payload's body where the payload lies on its axis.
   int schur_axis = -1;
   double schur_floor = 0.0;
+  // and mu with S-bar >= mu (I + b b^T / d^2) at every theta, b and d M-bar's column and diagonal
+  // entry of that axis (chainLambdaMinFloor with d's upper end as its corner; 0 for none)
+  double schur_pencil_floor = 0.0;
   PayloadSite payload;
   // The enclosures hold only over the part of a box in W x V x Pi, not over all of it.
   bool inDomainOnly() const { return inner_speeds || w_multipliers || x_norm2_over_w < std::numeric_limits<double>::infinity(); }
@@ -202,7 +205,7 @@ double globalLambdaMin(const RobotModel& m);
 // (the complement is monotone, so M-bar >= K gives S(M-bar) >= S(K)), K - lam diag(1, .., 0, .., 1)
 // >= 0 being what the recursion proves.
 double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias,
-                           bool inertias_psd, int free_axis = -1);
+                           bool inertias_psd, int free_axis = -1, double corner = 0.0);
 // The same recursion for K over a box of joint angles (angles; an unbounded range counts as any
 // angle): a joint whose range has half-width h <= 0.78 may keep the anisotropy of its body's
 // 3 x 3 form, turned to the range's centre, at a cost of O(h) (docs/bounds.md). Returns a lam
