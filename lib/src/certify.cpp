@@ -3233,8 +3233,8 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     // complement is monotone): a bound on boxes of any width, the relative ones below on narrow boxes
     double floored = L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor, true) : kInf;
     // and S-bar >= mu P at every theta of the joint limits (the pencil form below, from the chain:
-    // no factor (1 + ||b||^2 / d^2), which is large where d is a small wrist inertia: about 20 on
-    // the Panda's boxes, where the floor's factor was then 16 times the pencil's)
+    // no factor (1 + ||b||^2 / d^2), which is large where d is a small wrist inertia: about 23 on
+    // a top box of the Panda's heap, whose floor's factor was 1431 against the pencil's 60.9)
     if (L.schur_axis == e && L.schur_pencil_floor > 0.0)
       floored = std::min(floored, (Interval(0.25) / Interval(L.schur_pencil_floor)).hi());
     const bool light_is_nominal = mpiIsNominal(p, L, light);  // then the relative bounds prove S-bar >= lam
@@ -3830,7 +3830,7 @@ BoxClass classifyOverFirst(const BoundsProblem& p, const VariableLayout& L, VecX
 namespace {
 void addChainFloors(const BoundsProblem& p, QuantityKind k, VariableLayout& L) {
   if ((k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaM1) && !L.rotational_inertias.empty()) {
-    // where it beats globalLambdaMin's
+    // the chain's floor of M-bar, where it beats globalLambdaMin's
     L.lambda_min_floor = std::max(L.lambda_min_floor, chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd));
     if (k == QuantityKind::AlphaM1 && L.payload.body >= 0) {  // for payloadSchurFactor's axis
       L.schur_axis = L.payload.body;

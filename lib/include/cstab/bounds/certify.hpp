@@ -203,7 +203,10 @@ double globalLambdaMin(const RobotModel& m);
 // mu_b >= 0, or = 0 where inertias_psd says every central inertia is >= 0. With free_axis >= 0:
 // the same bound on lambda_min of M-bar's Schur complement without that joint's row and column
 // (the complement is monotone, so M-bar >= K gives S(M-bar) >= S(K)), K - lam diag(1, .., 0, .., 1)
-// >= 0 being what the recursion proves.
+// >= 0 being what the recursion proves. With free_axis >= 0 and corner > 0, at least M-bar's entry
+// d of that axis at every theta: the pencil's floor instead, S(M-bar) >= lam (I + b b^T / d^2) with
+// b M-bar's column of the axis, from K - lam diag(1, .., w, .., 1) >= 0, w >= corner / (corner +
+// lam) (M-bar - lam diag(1, .., d / (d + lam), .., 1) has that complement less lam P).
 double chainLambdaMinFloor(const RobotModel& m, const std::vector<Mat3<Interval>>& central_inertias,
                            bool inertias_psd, int free_axis = -1, double corner = 0.0);
 // The same recursion for K over a box of joint angles (angles; an unbounded range counts as any
