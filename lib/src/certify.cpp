@@ -3569,7 +3569,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
           const DualSlots slots = dualSlots(L, box);
           VecX<IDual> qd = dualsOver(box, slots).head(L.n);  // G = M-bar
           zeroInvariantAngles(L, qd);
-          const SplitDual GD = splitDual(massMatrixLocal(p.robot(), jointSteps(p.robot(), qd, 1), nominalBodies<IDual>(p.robot())), slots);
+          const SplitDual GD = splitDual(massMatrixLocal(p.robot(), qd, nominalBodies<IDual>(p.robot())), slots);
           lam = tighter(lam, symmetricEigenvalueBounds(GD.value).max_upper);
           const Smear smear = largestSmear(GD.D, sideWidths(box));
           if (smear.side >= 0) *split_dim = smear.side;
