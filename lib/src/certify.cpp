@@ -3838,8 +3838,7 @@ void addChainFloors(const BoundsProblem& p, QuantityKind k, VariableLayout& L) {
       // the pencil's floor, with M-bar's corner d at its upper end over the joint limits (exact
       // where the axis is the last: its body's inertia about it, the same at every theta)
       try {
-        VecX<Interval> q(L.n);
-        for (int i = 0; i < L.n; ++i) q(i) = Interval(p.robot().joints[static_cast<size_t>(i)].lower, p.robot().joints[static_cast<size_t>(i)].upper);
+        const VecX<Interval> q = p.workspace->limitBox();  // a continuous joint: one whole turn
         const double d_hi = massMatrixLocal(p.robot(), q, bodiesBelowMpi(p))(L.schur_axis, L.schur_axis).hi();
         if (d_hi > 0.0 && std::isfinite(d_hi))
           L.schur_pencil_floor = chainLambdaMinFloor(p.robot(), L.rotational_inertias, L.nominal_inertias_psd, L.schur_axis, d_hi);
