@@ -3201,9 +3201,16 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
   const Eigen::Index n = J.cols();
   const int e = onlyZeroColumn(J);
   if (e < 0) return kInf;
+  // S-bar >= mu P at every theta of the joint limits (the pencil form below, from the chain): a
+  // per-run constant, so it is the value of every exit below that proves nothing of its own. It
+  // has no factor (1 + ||b||^2 / d^2), which is large where d is a small wrist inertia: about 23
+  // on a top box of the Panda's heap, whose Schur floor's factor was 1431 against the pencil's 60.9
+  const double pencil_floored = L.schur_axis == e && L.schur_pencil_floor > 0.0
+                                    ? (Interval(0.25) / Interval(L.schur_pencil_floor)).hi()
+                                    : kInf;
   const VecX<Interval> light = lightestMasses(p, L, box);
   const DualSlots slots = dualSlots(L, light);
-  if (slots.count > kMaxDual) return kInf;
+  if (slots.count > kMaxDual) return pencil_floored;
   try {
     const SplitDual GD = splitDual(gMatrix<IDual>(p, QuantityKind::AlphaM2, L, dualsOver(light, slots)), slots);
     const Centred ct = centredOffsets(light);
@@ -3224,19 +3231,15 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     const Interval d = meet(Mbox(e, e), Mmv(e, e));
     Interval b2(0.0);
     for (Eigen::Index a : r) b2 += sqr(Interval(meet(Mbox(a, e), Mmv(a, e)).mag()));
-    if (!(d.lo() > 0.0)) return kInf;
+    if (!(d.lo() > 0.0)) return pencil_floored;
     // quarter: lam bounds S-bar, not only S (above); 0.25 is exact
     auto factor = [&](double lam, bool quarter) {
       return ((Interval(1.0) + b2 / sqr(Interval(d.lo()))) / Interval(lam) * Interval(quarter ? 0.25 : 1.0)).hi();
     };
     // S-bar >= schur_floor I at every theta (chainLambdaMinFloor without axis e, on K <= M-bar; the
     // complement is monotone): a bound on boxes of any width, the relative ones below on narrow boxes
-    double floored = L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor, true) : kInf;
-    // and S-bar >= mu P at every theta of the joint limits (the pencil form below, from the chain:
-    // no factor (1 + ||b||^2 / d^2), which is large where d is a small wrist inertia: about 23 on
-    // a top box of the Panda's heap, whose floor's factor was 1431 against the pencil's 60.9)
-    if (L.schur_axis == e && L.schur_pencil_floor > 0.0)
-      floored = std::min(floored, (Interval(0.25) / Interval(L.schur_pencil_floor)).hi());
+    const double floored =
+        std::min(pencil_floored, L.schur_axis == e && L.schur_floor > 0.0 ? factor(L.schur_floor, true) : kInf);
     const bool light_is_nominal = mpiIsNominal(p, L, light);  // then the relative bounds prove S-bar >= lam
     auto proves = [&](double lam, bool pencil) { return schurComplementAbove(Mc, Mbox, DM, ct.T, e, d, lam, pencil); };
     // The pencil: ||M_pi^-1 B||^2 = ||P^1/2 S^-1 B_r||^2, and where S >= mu P (P^-1/2 S P^-1/2 >=
@@ -3261,7 +3264,7 @@ double payloadSchurFactor(const BoundsProblem& p, const VariableLayout& L, const
     return floored;
   } catch (const std::domain_error&) {
   }
-  return kInf;
+  return pencil_floored;
 }
 
 // lambda_max(T Q) over every T >= 0 in T and Q > 0 in Q (interval matrices): with Lq the
