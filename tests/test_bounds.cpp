@@ -74,6 +74,11 @@ std::vector<Eigen::VectorXd> sampleW(const Workspace& w, long count, unsigned se
   }
   return out;
 }
+// `count` configurations uniform in m's joint limits (a workspace with no region: sampleW
+// rejects none)
+std::vector<Eigen::VectorXd> sampleLimits(const RobotModel& m, long count, unsigned seed) {
+  return sampleW(Workspace(m, WorkspaceSpec{}, "limits"), count, seed);
+}
 // Largest value of the quantity over random points of its domain W x V x Pi: the given
 // configurations of W, speeds uniform in the ball V, parameters uniform in the box Pi.
 double denseMax(const BoundsProblem& bp, QuantityKind k, const std::vector<Eigen::VectorXd>& thetas, unsigned seed,
@@ -1652,12 +1657,8 @@ TEST_CASE("the global lambda_min bound holds at every configuration and is exact
     const RobotModel m = loadUrdfChain("data/robots/panda.urdf", "panda_link1", "panda_link8");
     const double lg = globalLambdaMin(m);
     CHECK(lg > 0.0);
-    std::mt19937 rng(83);
-    const VecX<Interval> lim = Workspace(m, WorkspaceSpec{}, "panda").limitBox();
     double lmin = std::numeric_limits<double>::infinity();
-    for (int t = 0; t < 20000; ++t) {
-      Eigen::VectorXd q(m.dof());
-      for (int i = 0; i < m.dof(); ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
+    for (const Eigen::VectorXd& q : sampleLimits(m, 20000, 83)) {
       const Eigen::MatrixXd M = massMatrix(m, forwardKinematics<double>(m, q));
       lmin = std::min(lmin, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues()(0));
     }
@@ -1738,13 +1739,9 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
     const int n = m.dof();
     std::vector<double> mu;
     for (const ChainJoint& j : m.joints) mu.push_back(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(j.body.inertia).eigenvalues()(0));
-    const VecX<Interval> lim = Workspace(m, WorkspaceSpec{}, "limits").limitBox();
-    std::mt19937 rng(seed);
     Sampled out;
     auto lmin = [](const Eigen::MatrixXd& A) { return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues()(0); };
-    for (int t = 0; t < count; ++t) {
-      Eigen::VectorXd q(n);
-      for (int i = 0; i < n; ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
+    for (const Eigen::VectorXd& q : sampleLimits(m, count, seed)) {
       const ChainFrames<double> f = forwardKinematics<double>(m, q);
       const Eigen::MatrixXd K = rotationalMassMatrix(m, f);
       Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n);
@@ -1792,12 +1789,8 @@ TEST_CASE("the chain's lambda_min floor holds at sampled configurations, meets a
     const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaM1);
     const int e = s.m.dof() - 1;
     const double fs = chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd, e);
-    const VecX<Interval> lim = Workspace(s.m, WorkspaceSpec{}, "limits").limitBox();
-    std::mt19937 rng(109);
     double ls = std::numeric_limits<double>::infinity();
-    for (int t = 0; t < 4000; ++t) {
-      Eigen::VectorXd q(s.m.dof());
-      for (int i = 0; i < s.m.dof(); ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
+    for (const Eigen::VectorXd& q : sampleLimits(s.m, 4000, 109)) {
       const Eigen::MatrixXd M = massMatrix(s.m, forwardKinematics<double>(s.m, q));
       const Eigen::MatrixXd S = M.topLeftCorner(e, e) - M.topRightCorner(e, 1) * M.bottomLeftCorner(1, e) / M(e, e);
       ls = std::min(ls, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues()(0));
@@ -1840,12 +1833,9 @@ TEST_CASE("the chain's pencil floor without the payload's axis holds at sampled 
     const double mu = chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd, e, d * (1.0 + 1e-12));
     const double plain = chainLambdaMinFloor(s.m, L.rotational_inertias, L.nominal_inertias_psd, e);
     REQUIRE(mu > 0.0);
-    std::mt19937 rng(113);
     double pencil = std::numeric_limits<double>::infinity(), k_form = pencil, d_spread = 0.0;
     std::vector<double> gains;
-    for (int t = 0; t < 3000; ++t) {
-      Eigen::VectorXd q(n);
-      for (int i = 0; i < n; ++i) q(i) = std::uniform_real_distribution<double>(lim(i).lo(), lim(i).hi())(rng);
+    for (const Eigen::VectorXd& q : sampleLimits(s.m, 3000, 113)) {
       const ChainFrames<double> f = forwardKinematics<double>(s.m, q);
       const Eigen::MatrixXd M = massMatrix(s.m, f), K = rotationalMassMatrix(s.m, f);
       d_spread = std::max(d_spread, std::fabs(M(e, e) - d) / d);
