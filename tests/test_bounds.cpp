@@ -874,6 +874,79 @@ TEST_CASE("alpha_dC's bound over the speed ball holds on wide boxes and stays ne
   CHECK(puma <= 1.4);  // 1.24 with the ball bound, 1.62 without
 }
 
+TEST_CASE("the payload's acceleration gain bounds its point's velocity-product acceleration and meets a straight planar arm's",
+          "[bounds][soundness]") {
+  // alpha_dC's cap on C's quadratic part for a point-mass payload, m ||J|| kappa ||theta_dot||^2,
+  // rests on ||a|| <= kappa ||theta_dot||^2 for the payload point's acceleration a at theta_ddot =
+  // 0 (payloadAccelerationGain). Checked against a computed here from the forward kinematics
+  // alone, as the second central difference of the point's position along theta + t u (where
+  // theta_ddot = 0), at random configurations of the joint limits, unit speeds and centres of mass
+  auto point = [](const RobotModel& m, const PayloadSite& site, const Eigen::VectorXd& q, const Eigen::Vector3d& c) {
+    const ChainFrames<double> f = forwardKinematics<double>(m, q);
+    const size_t b = static_cast<size_t>(site.body);
+    return Eigen::Vector3d(f.p[b] + f.R[b] * (site.p + site.R * c));
+  };
+  auto accel = [&](const RobotModel& m, const PayloadSite& site, const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                   const Eigen::Vector3d& c) {
+    const double h = 1e-3;
+    return Eigen::Vector3d((point(m, site, q + h * u, c) - 2.0 * point(m, site, q, c) + point(m, site, q - h * u, c)) / (h * h));
+  };
+  std::mt19937 rng(127);
+  std::normal_distribution<double> g01(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  // (elbow3's forearm mass is uncertain too: no cap there, checked below)
+  CHECK_FALSE(std::isfinite(testing::payloadAccelerationGain(Setup("data/problems/elbow3.yaml").bp)));
+  for (const char* file : {"data/problems/panda.yaml", "data/problems/puma560.yaml"}) {
+    const Setup s(file);
+    const PayloadSite site = layoutOf(s.bp, QuantityKind::AlphaDC).payload;
+    REQUIRE(site.body >= 0);
+    const double kappa = testing::payloadAccelerationGain(s.bp);
+    REQUIRE(std::isfinite(kappa));
+    const VecX<Interval> P = s.u.box();
+    const int pm = s.u.payloadMass();
+    double worst = 0.0;
+    for (const Eigen::VectorXd& q : sampleLimits(s.m, 3000, 131)) {
+      Eigen::VectorXd u(s.m.dof());
+      for (int i = 0; i < u.size(); ++i) u(i) = g01(rng);
+      u.normalize();
+      Eigen::Vector3d c;
+      for (int r = 0; r < 3; ++r) c(r) = P(pm + 1 + r).lo() + (P(pm + 1 + r).hi() - P(pm + 1 + r).lo()) * u01(rng);
+      worst = std::max(worst, accel(s.m, site, q, u, c).norm());
+    }
+    INFO(file << ": kappa " << kappa << ", sampled largest ||a|| at unit speed " << worst);
+    CHECK(worst <= kappa * (1.0 + 1e-6));
+    CHECK(worst >= 0.3 * kappa);  // configuration-independent, but not vacuous: 0.46 (Panda), 0.49 (PUMA)
+  }
+  {  // planar 2R, the payload at the tool (0.4 m beyond the elbow, 0.5 m beyond the shoulder): at
+     // theta_2 = 0 both centripetal terms point along the arm, ||a|| = u^T [[0.9, 0.4], [0.4, 0.4]] u
+     // for u >= 0, and kappa is that matrix's lambda_max, attained at its Perron vector
+    const Setup s(writeProblem("cstab-test-2r-payload.yaml", "planar2r.urdf",
+                               "base: base_link, tip: tool, task_space: [x, y]}\n"
+                               "workspace: {polygon: [[0.3, 0.1], [0.7, 0.1], [0.7, 0.5], [0.3, 0.5]], max_joint_speed: 1.0}\n"
+                               "uncertainty: {payload: {link: tool, mass: [0.0, 1.0], com: [0, 0, 0]}}\n"));
+    const PayloadSite site = layoutOf(s.bp, QuantityKind::AlphaDC).payload;
+    REQUIRE(site.body == 1);
+    Eigen::Matrix2d Q;
+    Q << 0.9, 0.4, 0.4, 0.4;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(Q);
+    const double exact = es.eigenvalues()(1);
+    const Eigen::VectorXd u = es.eigenvectors().col(1).cwiseAbs();
+    const double kappa = testing::payloadAccelerationGain(s.bp);
+    const double at = accel(s.m, site, Eigen::Vector2d(0.3, 0.0), u, Eigen::Vector3d::Zero()).norm();
+    INFO("planar 2R: kappa " << kappa << ", closed form " << exact << ", ||a|| straight " << at);
+    CHECK(kappa >= exact);
+    CHECK(kappa == Approx(exact).epsilon(1e-12));
+    CHECK(at <= kappa * (1.0 + 1e-6));
+    CHECK(at == Approx(kappa).epsilon(1e-6));  // a kappa 1e-5 too small fails the check above
+  }
+  // and alpha_dC's enclosures with the cap hold on the Panda's wide boxes, where it binds
+  long checked = 0;
+  const double ratio = dcWideBoxesHold("data/problems/panda.yaml", 0.3, 6, 137, &checked);
+  INFO("Panda, half-width 0.3: upper / sampled maximum, geometric mean " << ratio);
+  CHECK(checked > 1000);
+  CHECK(ratio <= 2.5);  // 2.05 with the cap, 3.76 without
+}
+
 TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the last axis: the enclosures hold",
           "[bounds][soundness]") {
   // The PUMA with its flange frame (the tip) moved off joint 6's axis: C-bar - C_pi still does not

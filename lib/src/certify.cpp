@@ -785,25 +785,65 @@ MatX<S> payloadJacobian(const BoundsProblem& p, const PayloadSite& site, const s
 // mass enters through the 3 x 3 P only, not through an n x n solve with M_pi over the mass's
 // range, whose interval hull (the wrist's entries growing many times over) swamps the solve.
 // dP/dm = (I + m G)^-2 >= 0, so P is Loewner-increasing in m (payloadMassTerm).
-// An upper bound on ||J||^2 (payloadJacobian) at every configuration, for wide boxes where J's
-// interval enclosure is poor: column i is z_i x (p - o_i), and ||p - o_i|| is at most the sum of
-// the joint offsets between joint i and the payload's body plus ||p|| in that body (the triangle
-// inequality along the chain), so ||J||^2 <= ||J||_F^2 <= sum_i ||z_i||^2 ||p - o_i||^2. +inf
-// with a prismatic joint.
-double payloadJacobianNorm2(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi) {
+// Configuration-independent sizes along the chain up to the payload's body b, from the triangle
+// inequality: rho[i] >= ||p - o_i|| (the joint offsets between joint i and body b plus ||p|| in
+// b's frame) and zeta[i] = ||z_i|| (joint i's axis, rotated with its frame), for i = 0..b. False
+// (and nothing filled) with a prismatic joint among them.
+bool payloadReaches(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi, std::vector<Interval>& rho,
+                    std::vector<Interval>& zeta) {
   const RobotModel& m = p.robot();
   const int pm = p.uncertainty->payloadMass();
   auto norm = [](const Vec3<Interval>& v) { return sqrt_nonneg(sqr(v(0)) + sqr(v(1)) + sqr(v(2))); };
   const Vec3<Interval> c(Interval(pi(pm + 1).mag()), Interval(pi(pm + 2).mag()), Interval(pi(pm + 3).mag()));
   Interval reach = norm(detail::cast3<Interval>(site.p)) + norm(c);  // ||R c|| = ||c||
-  Interval f2(0.0);
+  std::vector<Interval> r(static_cast<size_t>(site.body + 1)), z(r.size());
   for (int i = site.body; i >= 0; --i) {  // reach: from joint i's origin to the payload's point
     const ChainJoint& j = m.joints[static_cast<size_t>(i)];
-    if (j.kind != JointKind::Revolute) return kInf;
-    f2 += (sqr(Interval(j.axis(0))) + sqr(Interval(j.axis(1))) + sqr(Interval(j.axis(2)))) * sqr(reach);
+    if (j.kind != JointKind::Revolute) return false;
+    r[static_cast<size_t>(i)] = reach;
+    z[static_cast<size_t>(i)] = norm(detail::cast3<Interval>(j.axis));
     reach += norm(detail::cast3<Interval>(j.p_origin));  // joint i's origin in body i-1's frame
   }
+  rho = std::move(r);
+  zeta = std::move(z);
+  return true;
+}
+// An upper bound on ||J||^2 (payloadJacobian) at every configuration, for wide boxes where J's
+// interval enclosure is poor: column i is z_i x (p - o_i), so ||J||^2 <= ||J||_F^2 <= sum_i
+// ||z_i||^2 ||p - o_i||^2 with payloadReaches' sizes. +inf with a prismatic joint.
+double payloadJacobianNorm2(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi) {
+  std::vector<Interval> rho, zeta;
+  if (!payloadReaches(p, site, pi, rho, zeta)) return kInf;
+  Interval f2(0.0);
+  for (size_t i = 0; i < rho.size(); ++i) f2 += sqr(zeta[i]) * sqr(rho[i]);
   return f2.hi();
+}
+// An upper bound kappa on ||a|| / ||theta_dot||^2 at every configuration, a the payload point's
+// acceleration at theta_ddot = 0 (its velocity product terms): alpha_dC's quadratic part for a
+// point-mass payload is m J^T a, so ||Q[theta_dot, theta_dot]|| <= m ||J|| kappa ||theta_dot||^2.
+// With r_i = p - o_i and omega_i = sum_{l <= i} theta_dot_l z_l (z_i is fixed in bodies i - 1 and
+// i, o_i moves with them),
+//   a = sum_i theta_dot_i [(omega_{i-1} x z_i) x r_i + z_i x (omega_{i-1} x r_i) + z_i x sum_{l >= i} theta_dot_l z_l x r_l],
+// and the first two add up to z_i (omega . r_i) - r_i (z_i . omega), of norm at most ||z_i||
+// ||omega|| ||r_i|| (split omega along z_i and across it: the two parts are orthogonal). So with
+// w_l = ||z_l|| |theta_dot_l| and ||omega_{i-1}|| <= sum_{l < i} w_l,
+//   ||a|| <= sum_i w_i [rho_i sum_{l < i} w_l + sum_{l >= i} w_l rho_l] = w^T Q w,  Q_il = rho_max(i, l),
+// and w^T Q w <= lambda_max(Q) ||w||^2 <= lambda_max(Q) max_l ||z_l||^2 ||theta_dot||^2. +inf with
+// a prismatic joint. Configuration-independent: it serves boxes wide in several angles, where
+// the interval recursion of C's coefficients wraps (the Panda's).
+double payloadAccelerationGain(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi) {
+  std::vector<Interval> rho, zeta;
+  if (site.body < 0 || !payloadReaches(p, site, pi, rho, zeta)) return kInf;
+  const Eigen::Index k = static_cast<Eigen::Index>(rho.size());
+  IMatrix Q(k, k);
+  Interval z2(0.0);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    z2 = Interval(std::max(z2.hi(), sqr(zeta[static_cast<size_t>(i)]).hi()));
+    for (Eigen::Index l = 0; l < k; ++l) Q(i, l) = rho[static_cast<size_t>(std::max(i, l))];
+  }
+  const double lq = symmetricEigenvalueBounds(Q).max_upper;
+  if (!(lq >= 0.0) || !std::isfinite(lq)) return kInf;
+  return (Interval(lq) * z2).hi();
 }
 template <class S> struct PayloadWoodbury {
   MatX<S> J, Y, G;
@@ -1830,6 +1870,7 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   L.drop_first = firstJointInvariant(p.robot(), k);
   L.drop_last = lastJointInvariant(p, k);
   if (k == QuantityKind::BetaKin) L.x_norm2_over_w = xNorm2OverW(*p.workspace);
+  if (k == QuantityKind::AlphaDC) L.payload = payloadSite(p);  // for the cap on C's quadratic part
   if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) {
     L.nominal_inertias_psd = nominalInertiasPsd(p.robot());
     L.payload = payloadSite(p);
@@ -2491,7 +2532,27 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   // of theta, where no speed is split, that swamped the bound (PUMA: the speeds change alpha_dC
   // by a few per cent near its worst case, and this part doubled the bound). `split` gets the
   // angle to bisect for this bound.
-  auto ballBound = [&](const DcExpansion& E, const VecX<Interval>& pif, int& split) -> double {
+  // For a point-mass payload, the only change to the bodies: ||Q[u, u]|| <= m ||J|| kappa for unit
+  // speeds at every configuration (payloadAccelerationGain), m the vertex's largest mass and ||J||
+  // the box's bound (J J^T's enclosure, or payloadJacobianNorm2 where it is wide). Formed once per
+  // box, where a ball bound is first asked for; +inf without such a payload
+  double jk = -1.0;  // ||J|| kappa, not yet formed
+  auto qcapOf = [&](int bv) {
+    if (jk < 0.0) {
+      jk = kInf;
+      const VecX<Interval> pi_box = box.tail(L.np);
+      const double gain = L.payload.body >= 0 ? payloadAccelerationGain(p, L.payload, pi_box) : kInf;
+      if (std::isfinite(gain)) {
+        const IMatrix J = payloadJacobianOver(p, L, box);
+        const double j2 = std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
+                                   payloadJacobianNorm2(p, L.payload, pi_box));
+        if (std::isfinite(j2)) jk = (sqrt_nonneg(Interval(std::max(j2, 0.0))) * Interval(gain)).hi();
+      }
+    }
+    if (!std::isfinite(jk)) return kInf;
+    return (Interval(bodyPi[static_cast<size_t>(bv)](p.uncertainty->payloadMass()).mag()) * Interval(jk)).hi();
+  };
+  auto ballBound = [&](const DcExpansion& E, const VecX<Interval>& pif, double qc, int& split) -> double {
     try {
       // Q_j over the box, at the centre, and its derivatives along the slots (c_ab split
       // between (a, b) and (b, a))
@@ -2528,7 +2589,9 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       double vmax = 0.0;
       for (int j = 0; j < n; ++j) vmax = std::max(vmax, viscous(j).mag());
       const Interval Ri(R), R2 = sqr(Ri);
-      const Interval quartic = sqr(Ri * Interval(vmax) + R2 * sqrt_nonneg(qn2));
+      // sup ||Q[u, u]|| over unit u: Weyl's on each Q_j, or the payload's cap qc
+      const Interval qn(std::min(sqrt_nonneg(qn2).hi(), qc));
+      const Interval quartic = sqr(Ri * Interval(vmax) + R2 * qn);
       std::vector<Interval> offs(cnt, Interval(0.0));
       for (int s = 0; s < ns; ++s) offs[n + s] = ct.T(th[s]);
       double worst = -kInf;
@@ -2556,7 +2619,11 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
           Pc += (Interval(2.0) * ac(j)) * Qc[j];
           for (int s = 0; s < ns; ++s) dP[s] += (Interval(2.0) * E.dg[s](j)) * Q[j] + a2 * dQ[s][j];
         }
-        const double cross = std::min(symmetricEigenvalueBounds(P).max_upper, lambdaMaxSecondOrder(Pc, dP, T));
+        double cross = std::min(symmetricEigenvalueBounds(P).max_upper, lambdaMaxSecondOrder(Pc, dP, T));
+        // theta_dot^T P theta_dot = 2 a . Q[theta_dot, theta_dot] <= 2 ||a|| qn ||theta_dot||^2,
+        // with ||a||^2 <= A.u on the box's part in W (Cauchy-Schwarz)
+        if (std::isfinite(A.u) && A.u >= 0.0)
+          cross = std::min(cross, (Interval(2.0) * sqrt_nonneg(Interval(A.u)) * qn).hi());
         const double t = (Interval(A.u) + Interval(2.0) * Ri * sqrt_nonneg(lin) + R2 * Interval(std::max(0.0, cross)) + quartic).hi();
         if (std::isnan(t)) return kInf;  // no bound from this branch
         if (t > worst) {
@@ -2702,7 +2769,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     }
     if (!settled) {
       int ball_split = -1;
-      const double ball = ballBound(X[bv], bodyPi[bv], ball_split);
+      const double ball = ballBound(X[bv], bodyPi[bv], qcapOf(bv), ball_split);
       for (Sub& e : roots) {
         e.ball = ball;
         e.ball_split = ball_split;
@@ -4330,6 +4397,10 @@ double testing::payloadChordBound(const BoundsProblem& p, const VecX<Interval>& 
   return chord;
 }
 
+double testing::payloadAccelerationGain(const BoundsProblem& p) {
+  if (!p.uncertain()) return kInf;
+  return cstab::payloadAccelerationGain(p, payloadSite(p), p.uncertainty->box());  // the anonymous namespace's
+}
 double testing::payloadSchurFactor(const BoundsProblem& p, const VecX<Interval>& box) {
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
   if (L.payload.body < 0 || box.size() != L.size()) return kInf;

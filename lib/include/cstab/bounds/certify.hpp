@@ -82,6 +82,10 @@ double payloadSchurFactor(const BoundsProblem& p, const VecX<Interval>& box);
 // sigma_max(X) over it, its payload cells cut until every one is at most `enough` or `max_cells`
 // are spent; +inf where none is formed or the payload is not the only uncertain body.
 double frozenInertiaBound(const BoundsProblem& p, const VecX<Interval>& box, double enough, int max_cells);
+// alpha_dC's cap on a point-mass payload's velocity-product acceleration (payloadAccelerationGain)
+// over the whole uncertainty box: kappa with ||a|| <= kappa ||theta_dot||^2 at every configuration,
+// a the payload point's acceleration at theta_ddot = 0; +inf where none is formed.
+double payloadAccelerationGain(const BoundsProblem& p);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
@@ -158,7 +162,7 @@ struct VariableLayout {
   // and mu with S-bar >= mu (I + b b^T / d^2) at every theta, b and d M-bar's column and diagonal
   // entry of that axis (chainLambdaMinFloor with d's upper end as its corner; 0 for none)
   double schur_pencil_floor = 0.0;
-  PayloadSite payload;
+  PayloadSite payload;  //!< alpha_M, alpha_M1, alpha_M2 and alpha_dC: payloadSite
   // The enclosures hold only over the part of a box in W x V x Pi, not over all of it.
   bool inDomainOnly() const { return inner_speeds || w_multipliers || x_norm2_over_w < std::numeric_limits<double>::infinity(); }
   int size() const { return n + nv + np; }
