@@ -894,6 +894,12 @@ IMatrix payloadJacobianOver(const BoundsProblem& p, const VariableLayout& L, con
   zeroInvariantAngles(L, q);
   return payloadJacobian<Interval>(p, L.payload, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
 }
+// ||J||^2 over the box, given J's enclosure there: the smaller of J J^T's eigenvalue bound and the
+// configuration-independent payloadJacobianNorm2 (the tighter one where J's enclosure is wide)
+double payloadJacobianNorm2Over(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
+  return std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
+                  payloadJacobianNorm2(p, L.payload, VecX<Interval>(box.tail(L.np))));
+}
 
 // C-bar(theta, theta_dot) - C_pi(theta, theta_dot) without friction, with or without gravity's
 // part: Coriolis, centrifugal and gravity torques of the difference bodies (the positions taken
@@ -2540,12 +2546,9 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   auto qcapOf = [&](int bv) {
     if (jk < 0.0) {
       jk = kInf;
-      const VecX<Interval> pi_box = box.tail(L.np);
-      const double gain = L.payload.body >= 0 ? payloadAccelerationGain(p, L.payload, pi_box) : kInf;
+      const double gain = L.payload.body >= 0 ? payloadAccelerationGain(p, L.payload, VecX<Interval>(box.tail(L.np))) : kInf;
       if (std::isfinite(gain)) {
-        const IMatrix J = payloadJacobianOver(p, L, box);
-        const double j2 = std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
-                                   payloadJacobianNorm2(p, L.payload, pi_box));
+        const double j2 = payloadJacobianNorm2Over(p, L, box, payloadJacobianOver(p, L, box));
         if (std::isfinite(j2)) jk = (sqrt_nonneg(Interval(std::max(j2, 0.0))) * Interval(gain)).hi();
       }
     }
@@ -3741,8 +3744,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         //   ||X|| <= ||M_pi^-1 B|| ||B|| <= (alpha_M2 m lambda_max(J J^T))^1/2,
         // the square root of the ratio bound above (whose sigma_max(M-bar - M_pi) is m ||J||^2)
         const IMatrix J = payloadJacobianOver(p, L, box);
-        const double sJ = std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
-                                   payloadJacobianNorm2(p, site, VecX<Interval>(box.tail(L.np))));
+        const double sJ = payloadJacobianNorm2Over(p, L, box, J);
         const int im = L.n + L.nv + p.uncertainty->payloadMass();
         const Interval mtop(box(im).hi());
         // m ||J||^2 = sigma_max(M_pi - M-bar) <= smax, M's own enclosure in local frames: on the
