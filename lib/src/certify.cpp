@@ -836,14 +836,14 @@ double payloadAccelerationGain(const BoundsProblem& p, const PayloadSite& site, 
   if (site.body < 0 || !payloadReaches(p, site, pi, rho, zeta)) return kInf;
   const Eigen::Index k = static_cast<Eigen::Index>(rho.size());
   IMatrix Q(k, k);
-  Interval z2(0.0);
+  double z2 = 0.0;  // max_l ||z_l||^2, rounded up
   for (Eigen::Index i = 0; i < k; ++i) {
-    z2 = Interval(std::max(z2.hi(), sqr(zeta[static_cast<size_t>(i)]).hi()));
+    z2 = std::max(z2, sqr(zeta[static_cast<size_t>(i)]).hi());
     for (Eigen::Index l = 0; l < k; ++l) Q(i, l) = rho[static_cast<size_t>(std::max(i, l))];
   }
   const double lq = symmetricEigenvalueBounds(Q).max_upper;
   if (!(lq >= 0.0) || !std::isfinite(lq)) return kInf;
-  return (Interval(lq) * z2).hi();
+  return (Interval(lq) * Interval(z2)).hi();
 }
 template <class S> struct PayloadWoodbury {
   MatX<S> J, Y, G;
@@ -1876,10 +1876,10 @@ VariableLayout layoutOf(const BoundsProblem& p, QuantityKind k) {
   L.drop_first = firstJointInvariant(p.robot(), k);
   L.drop_last = lastJointInvariant(p, k);
   if (k == QuantityKind::BetaKin) L.x_norm2_over_w = xNorm2OverW(*p.workspace);
-  if (k == QuantityKind::AlphaDC) L.payload = payloadSite(p);  // for the cap on C's quadratic part
-  if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2) {
+  const bool mass_matrix = k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2;
+  if (mass_matrix || k == QuantityKind::AlphaDC) L.payload = payloadSite(p);  // alpha_dC: its cap on C's quadratic part
+  if (mass_matrix) {
     L.nominal_inertias_psd = nominalInertiasPsd(p.robot());
-    L.payload = payloadSite(p);
     // a payload only adds to M: lambda_min(M_pi) >= lambda_min(M-bar) >= globalLambdaMin
     // (a payload's mass >= 0 is the parser's rule; checked again, as everything below rests on it)
     const bool below_known = !p.uncertain() || (p.uncertainty->onlyPayloadInBodies() &&
