@@ -2482,3 +2482,61 @@ TEST_CASE("an axisymmetric last body: M, M_pi and C_pi do not depend on theta_n,
     CHECK(variesWithLast(s, 9) > 1e-6);
   }
 }
+
+TEST_CASE("alpha_dC drops theta_n where what pi changes in the last body is symmetric: C-bar - C_pi does not depend on it",
+          "[bounds][invariance]") {
+  // C is linear in the body parameters, so C-bar - C_pi is the bias force of the difference bodies:
+  // on the Panda, the payload (a point on the flange's axis), although link 7 itself is not
+  // symmetric (the test above). Checked here on random configurations, speeds and parameters,
+  // independently of UncertainModel::bodySymmetricAboutAxis(..., changes_only).
+  auto differenceVariesWithLast = [](const Setup& s, unsigned seed) {  // max relative change of C-bar - C_pi
+    const VecX<Interval> P = s.u.box();
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const VecX<Interval> lim = s.w.limitBox();
+    const Eigen::Index n = lim.size();
+    double worst = 0.0;
+    for (int t = 0; t < 200; ++t) {
+      Eigen::VectorXd q(n), qd(n), pi(P.size());
+      for (Eigen::Index i = 0; i < n; ++i) {
+        q(i) = lim(i).lo() + (lim(i).hi() - lim(i).lo()) * u01(rng);
+        qd(i) = 2.0 * u01(rng) - 1.0;
+      }
+      for (Eigen::Index i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
+      const std::vector<BodyParams<double>> bodies = s.u.bodies<double>(s.m, pi);
+      auto delta = [&](const Eigen::VectorXd& at) {
+        const auto F = forwardKinematics<double>(s.m, at);
+        return Eigen::VectorXd(biasForces(s.m, F, qd, s.m.gravity) - biasForces(s.m, F, qd, s.m.gravity, bodies));
+      };
+      const Eigen::VectorXd d0 = delta(q);
+      q(n - 1) = lim(n - 1).lo() + (lim(n - 1).hi() - lim(n - 1).lo()) * u01(rng);
+      worst = std::max(worst, (delta(q) - d0).norm() / (1e-3 + d0.norm()));
+    }
+    return worst;
+  };
+  const Setup panda("data/problems/panda.yaml");
+  const int last = panda.m.dof() - 1;
+  CHECK_FALSE(panda.u.bodySymmetricAboutAxis(panda.m, last));
+  CHECK(panda.u.bodySymmetricAboutAxis(panda.m, last, true));
+  CHECK(layoutOf(panda.bp, QuantityKind::AlphaDC).drop_last);
+  CHECK_FALSE(layoutOf(panda.bp, QuantityKind::AlphaM1).drop_last);  // M_pi^-1 M-bar needs both bodies symmetric
+  const double dv = differenceVariesWithLast(panda, 11);
+  INFO("Panda: C-bar - C_pi moves by " << dv << " (relative) with theta_n");
+  CHECK(dv < 1e-10);  // rounding: the difference cancels the whole arm's bias forces
+
+  const std::string arm = "base: panda_link1, tip: panda_link8, task_space: [x, y, z, rx, ry, rz]}\n"
+                          "workspace: {polygon: [[0.40, -0.20], [0.65, -0.20], [0.65, 0.20], [0.40, 0.20]], height: [-0.15, 0.15]}\n";
+  // the payload 1 cm off the axis; link 7's mass uncertain (its centre of mass is off the axis)
+  for (const std::string& u : {std::string("uncertainty: {payload: {link: panda_link7, mass: [0.0, 1.0], com: [0.01, 0, [0.05, 0.15]]}}\n"),
+                               std::string("uncertainty: {links: {panda_link7: {mass: [0.5, 0.9]}}}\n")}) {
+    const Setup s(writeProblem("cstab-test-panda-difference.yaml", "panda.urdf", arm + u));
+    CAPTURE(u);
+    CHECK_FALSE(s.u.bodySymmetricAboutAxis(s.m, last, true));
+    CHECK_FALSE(layoutOf(s.bp, QuantityKind::AlphaDC).drop_last);
+    CHECK(differenceVariesWithLast(s, 13) > 1e-6);  // the check above can fail
+  }
+  // the PUMA's flange with a scaled link mass, symmetric itself: dropped either way
+  const Setup puma("data/problems/puma560.yaml");
+  CHECK(puma.u.bodySymmetricAboutAxis(puma.m, puma.m.dof() - 1, true));
+  CHECK(differenceVariesWithLast(puma, 15) < 1e-10);
+}

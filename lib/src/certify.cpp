@@ -236,18 +236,24 @@ template <class S> void shiftToMassCentreJoint(const RobotModel& m, ChainFrames<
 // p_tip nor any joint axis moves with it): checked exactly, as above. M-bar and M_pi, and so
 // C-bar - C_pi, do not when the last body is symmetric about that axis, nominally and for every
 // pi (UncertainModel::bodySymmetricAboutAxis: the PUMA's flange with its payload on the axis),
-// whatever the tip does.
+// whatever the tip does; C-bar - C_pi also where only what pi changes in that body is symmetric
+// (the Panda's payload on its flange's axis).
 bool lastJointInvariant(const BoundsProblem& p, QuantityKind k) {
   const RobotModel& m = p.robot();
   if (m.dof() < 2) return false;
   if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC) {
     const UncertainModel none;  // the nominal body
     const bool nominal = none.bodySymmetricAboutAxis(m, m.dof() - 1);
+    if (k == QuantityKind::AlphaDC && p.uncertain())
+      // C-bar - C_pi is C of the difference bodies (C is linear in the body parameters), so only
+      // the last body's difference must be symmetric: the Panda's payload on its flange's axis,
+      // whatever the link itself is like. C(theta, theta_dot) of a symmetric last body does not
+      // depend on theta_n: it comes from M (Lagrange: dM/dt theta_dot - d(theta_dot^T M
+      // theta_dot / 2)/dtheta) and from the potential, whose last centre of mass lies on the
+      // axis; only theta_dot_n stays. Friction does not depend on theta.
+      return p.uncertainty->bodySymmetricAboutAxis(m, m.dof() - 1, true);
     if (k == QuantityKind::AlphaM || !p.uncertain() || !nominal) return nominal;
-    // M1 and dC compare M-bar with M_pi: both bodies must be symmetric. C(theta, theta_dot) then
-    // does not depend on theta_n either: it comes from M (Lagrange: dM/dt theta_dot -
-    // d(theta_dot^T M theta_dot / 2)/dtheta) and from the potential, whose last centre of mass
-    // lies on the axis; only theta_dot_n stays.
+    // M1 compares M-bar with M_pi, M_pi^-1 (M-bar - M_pi): both bodies must be symmetric.
     return p.uncertainty->bodySymmetricAboutAxis(m, m.dof() - 1);
   }
   if (k != QuantityKind::AlphaJ && k != QuantityKind::AlphaJI && k != QuantityKind::BetaKin) return false;

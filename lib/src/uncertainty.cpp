@@ -87,7 +87,7 @@ bool UncertainModel::affineOver(const VecX<Interval>& pi_box) const {
   return payload_ < 0 || fixed3(payload_ + 1);
 }
 
-bool UncertainModel::bodySymmetricAboutAxis(const RobotModel& m, int j) const {
+bool UncertainModel::bodySymmetricAboutAxis(const RobotModel& m, int j, bool changes_only) const {
   if (j < 0 || j >= m.dof() || m.joints[j].kind != JointKind::Revolute) return false;
   const Eigen::Vector3d& axis = m.joints[j].axis;
   int a = -1;  // the coordinate axis, or -1
@@ -131,6 +131,7 @@ bool UncertainModel::bodySymmetricAboutAxis(const RobotModel& m, int j) const {
       if (!signedPermutation(part.R)) return false;
       if (!onAxis(part, Vec3<Interval>(pi(payload_ + 1), pi(payload_ + 2), pi(payload_ + 3)))) return false;
     }
+    if (changes_only && !(lp && (lp->mass >= 0 || lp->com >= 0 || lp->inertia >= 0))) continue;  // pi leaves it as it is
     const bool massive = part.nominal.mass != 0.0 || (lp && lp->mass >= 0 && (lo_[lp->mass] != 0.0 || hi_[lp->mass] != 0.0));
     if (!massive && part.nominal.inertia.isZero(0.0)) continue;
     if (lp && lp->inertia >= 0) return false;

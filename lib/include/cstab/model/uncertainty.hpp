@@ -86,8 +86,12 @@ class UncertainModel {
   // coordinates exactly 0 in interval arithmetic) and a central inertia that is diagonal with
   // equal entries across the axis (exact double comparisons); so has the payload's centre of
   // mass. An explicit inertia parameter on the body fails it. Also valid for a default-
-  // constructed (empty) set: the nominal body.
-  bool bodySymmetricAboutAxis(const RobotModel& m, int j) const;
+  // constructed (empty) set: the nominal body. With changes_only, only what pi changes is
+  // checked, the difference between the nominal body and the body at pi (C-bar - C_pi is the
+  // bias force of those differences, linear in the body parameters): the payload, and the links
+  // whose parameters vary; the other parts of the body may have any shape (a lumped body without
+  // parts is still checked whole).
+  bool bodySymmetricAboutAxis(const RobotModel& m, int j, bool changes_only = false) const;
   // True when parameter i is a mass (a link's or the payload's). Every body parameter is affine
   // in one mass with the other parameters fixed (linkParams: m, m c and I_c(m) - m [c]^2 with an
   // explicit, a mass-scaled or (nominal mass 0) a fixed I_c; the payload a point mass), so a norm
