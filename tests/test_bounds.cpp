@@ -944,7 +944,138 @@ TEST_CASE("the payload's acceleration gain bounds its point's velocity-product a
   const double ratio = dcWideBoxesHold("data/problems/panda.yaml", 0.3, 6, 137, &checked);
   INFO("Panda, half-width 0.3: upper / sampled maximum, geometric mean " << ratio);
   CHECK(checked > 1000);
-  CHECK(ratio <= 2.5);  // 2.05 with the cap, 3.76 without
+  CHECK(ratio <= 2.1);  // 1.84 since theta_7 is dropped and the cap uses the box (2026-12-25); 2.05 with the configuration-free cap, 3.76 without
+}
+
+TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and is exact for a straight planar arm",
+          "[bounds][soundness]") {
+  // payloadCapOver: ||J||^2 <= j2 and ||a|| <= kappa ||theta_dot||^2 over a box, from the box's
+  // distances of the payload point from each axis. Checked against J and the point's Hessian
+  // computed here by central differences of the forward kinematics alone, at random points of
+  // random boxes, with the unit speeds that maximise ||a|| found by a projected gradient ascent
+  auto point = [](const RobotModel& m, const PayloadSite& site, const Eigen::VectorXd& q, const Eigen::Vector3d& c) {
+    const ChainFrames<double> f = forwardKinematics<double>(m, q);
+    const size_t b = static_cast<size_t>(site.body);
+    return Eigen::Vector3d(f.p[b] + f.R[b] * (site.p + site.R * c));
+  };
+  struct Derivs {
+    Eigen::MatrixXd J;                     // 3 x n
+    std::vector<Eigen::Vector3d> H;        // n x n, row-major: d^2 p / dtheta_i dtheta_l
+  };
+  auto derivs = [&](const RobotModel& m, const PayloadSite& site, const Eigen::VectorXd& q, const Eigen::Vector3d& c) {
+    const int n = m.dof();
+    const double h = 1e-4, h2 = 1e-3;
+    Derivs d{Eigen::MatrixXd(3, n), std::vector<Eigen::Vector3d>(static_cast<size_t>(n * n))};
+    auto e = [&](int i, double t) { Eigen::VectorXd x = Eigen::VectorXd::Zero(n); x(i) = t; return x; };
+    for (int i = 0; i < n; ++i) d.J.col(i) = (point(m, site, q + e(i, h), c) - point(m, site, q - e(i, h), c)) / (2.0 * h);
+    for (int i = 0; i < n; ++i)
+      for (int l = 0; l < n; ++l)
+        d.H[static_cast<size_t>(i * n + l)] = (point(m, site, q + e(i, h2) + e(l, h2), c) - point(m, site, q + e(i, h2) - e(l, h2), c) -
+                                               point(m, site, q - e(i, h2) + e(l, h2), c) + point(m, site, q - e(i, h2) - e(l, h2), c)) /
+                                              (4.0 * h2 * h2);
+    return d;
+  };
+  auto accelAt = [](const Derivs& d, const Eigen::VectorXd& u) {
+    const Eigen::Index n = u.size();
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index l = 0; l < n; ++l) a += u(i) * u(l) * d.H[static_cast<size_t>(i * n + l)];
+    return a;
+  };
+  std::mt19937 rng(149);
+  std::normal_distribution<double> g01(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto maxAccel = [&](const Derivs& d, int n) {  // sup ||a|| over unit u, from below
+    double best = 0.0;
+    for (int start = 0; start < 3; ++start) {
+      Eigen::VectorXd u(n);
+      for (int i = 0; i < n; ++i) u(i) = g01(rng);
+      u.normalize();
+      for (int it = 0; it < 60; ++it) {
+        const Eigen::Vector3d a = accelAt(d, u);
+        best = std::max(best, a.norm());
+        Eigen::VectorXd grad(n);  // of ||a||^2 / 4
+        for (int i = 0; i < n; ++i) {
+          grad(i) = 0.0;
+          for (int l = 0; l < n; ++l) grad(i) += a.dot(d.H[static_cast<size_t>(i * n + l)]) * u(l);
+        }
+        u = (u + 2.0 * grad).normalized();
+      }
+    }
+    return best;
+  };
+  for (const char* file : {"data/problems/panda.yaml", "data/problems/puma560.yaml"}) {
+    const Setup s(file);
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaDC);
+    REQUIRE(L.payload.body >= 0);
+    const VecX<Interval> D = domainBox(s.bp, QuantityKind::AlphaDC);
+    const VecX<Interval> P = s.u.box();
+    const int pm = s.u.payloadMass(), n = s.m.dof();
+    const double global = testing::payloadAccelerationGain(s.bp);
+    for (double half : {0.05, 0.3}) {
+      double log_k = 0.0, log_j = 0.0;
+      int boxes = 0, below_global = 0;
+      for (const Eigen::VectorXd& q0 : sampleLimits(s.m, 40, 151)) {
+        VecX<Interval> box = D;
+        for (int i = 0; i < n; ++i) box(i) = Interval(std::max(D(i).lo(), q0(i) - half), std::min(D(i).hi(), q0(i) + half));
+        const auto [j2, kappa] = testing::payloadCapOver(s.bp, box);
+        REQUIRE(std::isfinite(j2));
+        REQUIRE(std::isfinite(kappa));
+        below_global += kappa < 0.9 * global;
+        double jmax = 0.0, amax = 0.0;
+        for (int t = 0; t < 12; ++t) {
+          Eigen::VectorXd q(n);
+          for (int i = 0; i < n; ++i) q(i) = box(i).lo() + (box(i).hi() - box(i).lo()) * u01(rng);
+          Eigen::Vector3d c;
+          for (int r = 0; r < 3; ++r) c(r) = P(pm + 1 + r).lo() + (P(pm + 1 + r).hi() - P(pm + 1 + r).lo()) * u01(rng);
+          const Derivs d = derivs(s.m, L.payload, q, c);
+          const double jn2 = std::pow(Eigen::JacobiSVD<Eigen::MatrixXd>(d.J).singularValues()(0), 2);
+          const double an = maxAccel(d, n);
+          INFO(file << ", half-width " << half << ", theta " << q.transpose() << ": ||J||^2 " << jn2 << " <= " << j2 << ", ||a|| "
+                    << an << " <= " << kappa);
+          CHECK(jn2 <= j2 * (1.0 + 1e-6));
+          CHECK(an <= kappa * (1.0 + 1e-4));
+          jmax = std::max(jmax, jn2);
+          amax = std::max(amax, an);
+        }
+        log_j += std::log(j2 / jmax);
+        log_k += std::log(kappa / amax);
+        ++boxes;
+      }
+      const double rj = std::exp(log_j / boxes), rk = std::exp(log_k / boxes);
+      INFO(file << ", half-width " << half << ": geometric means of j2 / sampled max " << rj << ", kappa / sampled max " << rk
+                << "; " << below_global << " of " << boxes << " boxes below 0.9 of the configuration-free kappa " << global);
+      if (half < 0.1) {  // measured: j2 1.76 and 1.63, kappa 1.81 and 1.69 (Panda, PUMA); 40 and 32 boxes
+        CHECK(below_global > boxes / 2);
+        CHECK(rj <= 2.5);
+        CHECK(rk <= 2.5);
+      }
+    }
+  }
+  {  // planar 2R, the payload at the tool: at theta_2 = 0 the arm is straight, J has rank one (so
+     // ||J||_F = ||J||) and every Hessian term points along it, so on the point box both are exact:
+     // j2 = 0.9^2 + 0.4^2 and kappa = lambda_max([[0.9, 0.4], [0.4, 0.4]])
+    const Setup s(writeProblem("cstab-test-2r-payload-box.yaml", "planar2r.urdf",
+                               "base: base_link, tip: tool, task_space: [x, y]}\n"
+                               "workspace: {polygon: [[0.3, 0.1], [0.7, 0.1], [0.7, 0.5], [0.3, 0.5]], max_joint_speed: 1.0}\n"
+                               "uncertainty: {payload: {link: tool, mass: [0.0, 1.0], com: [0, 0, 0]}}\n"));
+    VecX<Interval> box = domainBox(s.bp, QuantityKind::AlphaDC);
+    box(0) = Interval(0.3);
+    box(1) = Interval(0.0);
+    const auto [j2, kappa] = testing::payloadCapOver(s.bp, box);
+    Eigen::Matrix2d Q;
+    Q << 0.9, 0.4, 0.4, 0.4;
+    const double exact = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Q).eigenvalues()(1);
+    INFO("planar 2R straight: j2 " << j2 << ", kappa " << kappa << " against " << exact);
+    CHECK(j2 >= 0.97);
+    CHECK(j2 == Approx(0.97).epsilon(1e-12));
+    CHECK(kappa >= exact);
+    CHECK(kappa == Approx(exact).epsilon(1e-12));
+    box(1) = Interval(1.0);  // bent: the elbow's distance from the shoulder axis, |0.5 + 0.4 e^(i 1)|
+    const double d1 = std::sqrt(0.25 + 0.16 + 0.4 * std::cos(1.0));
+    Q(0, 0) = d1;
+    CHECK(testing::payloadCapOver(s.bp, box).second == Approx(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Q).eigenvalues()(1)).epsilon(1e-12));
+  }
 }
 
 TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the last axis: the enclosures hold",

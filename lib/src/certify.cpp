@@ -781,16 +781,7 @@ MatX<S> payloadJacobian(const BoundsProblem& p, const PayloadSite& site, const s
   return J;
 }
 
-// alpha_M1 for a point-mass payload of mass m at c (in its link's frame), the only uncertain body
-// parameters: M_pi = M-bar + m J^T J with J (3 x n) the Jacobian of the payload's point, here in
-// its body's frame (X below does not depend on the frame). With
-//   Y = M-bar^-1 J^T (n x 3),   G = J Y (3 x 3, symmetric),   P(m) = m (I + m G)^-1,
-// M_pi Y P = J^T (I + m G) P = m J^T, so Woodbury's identity gives
-//   X = M_pi^-1 M-bar - I = -M_pi^-1 m J^T J = -Y P J,                                       (8)
-// and det M_pi = det M-bar det(I + m G) (Sylvester): the solves below prove M_pi regular. The
-// mass enters through the 3 x 3 P only, not through an n x n solve with M_pi over the mass's
-// range, whose interval hull (the wrist's entries growing many times over) swamps the solve.
-// dP/dm = (I + m G)^-2 >= 0, so P is Loewner-increasing in m (payloadMassTerm).
+Interval norm3(const Vec3<Interval>& v) { return sqrt_nonneg(sqr(v(0)) + sqr(v(1)) + sqr(v(2))); }
 // Configuration-independent sizes along the chain up to the payload's body b, from the triangle
 // inequality: rho[i] >= ||p - o_i|| (the joint offsets between joint i and body b plus ||p|| in
 // b's frame) and zeta[i] = ||z_i|| (joint i's axis, rotated with its frame), for i = 0..b. False
@@ -799,16 +790,15 @@ bool payloadReaches(const BoundsProblem& p, const PayloadSite& site, const VecX<
                     std::vector<Interval>& zeta) {
   const RobotModel& m = p.robot();
   const int pm = p.uncertainty->payloadMass();
-  auto norm = [](const Vec3<Interval>& v) { return sqrt_nonneg(sqr(v(0)) + sqr(v(1)) + sqr(v(2))); };
   const Vec3<Interval> c(Interval(pi(pm + 1).mag()), Interval(pi(pm + 2).mag()), Interval(pi(pm + 3).mag()));
-  Interval reach = norm(detail::cast3<Interval>(site.p)) + norm(c);  // ||R c|| = ||c||
+  Interval reach = norm3(detail::cast3<Interval>(site.p)) + norm3(c);  // ||R c|| = ||c||
   std::vector<Interval> r(static_cast<size_t>(site.body + 1)), z(r.size());
   for (int i = site.body; i >= 0; --i) {  // reach: from joint i's origin to the payload's point
     const ChainJoint& j = m.joints[static_cast<size_t>(i)];
     if (j.kind != JointKind::Revolute) return false;
     r[static_cast<size_t>(i)] = reach;
-    z[static_cast<size_t>(i)] = norm(detail::cast3<Interval>(j.axis));
-    reach += norm(detail::cast3<Interval>(j.p_origin));  // joint i's origin in body i-1's frame
+    z[static_cast<size_t>(i)] = norm3(detail::cast3<Interval>(j.axis));
+    reach += norm3(detail::cast3<Interval>(j.p_origin));  // joint i's origin in body i-1's frame
   }
   rho = std::move(r);
   zeta = std::move(z);
@@ -851,6 +841,36 @@ double payloadAccelerationGain(const BoundsProblem& p, const PayloadSite& site, 
   if (!(lq >= 0.0) || !std::isfinite(lq)) return kInf;
   return (Interval(lq) * Interval(z2)).hi();
 }
+// Upper bounds d_l on ||J_l|| = ||z_l x (p - o_l)||, the payload point's distance from axis l
+// times ||z_l||, over a box of angles (step: jointSteps over it), each in body l's own frame,
+// where z_l is the joint's fixed axis and o_l = 0: the point's position there wraps only through
+// the joints l + 1..b, not through the whole chain as in one common frame. Empty with a
+// prismatic joint up to the payload's body b.
+std::vector<double> payloadAxisDistances(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
+                                         const VecX<Interval>& pi) {
+  const RobotModel& m = p.robot();
+  const int pm = p.uncertainty->payloadMass();
+  const Vec3<Interval> c(pi(pm + 1), pi(pm + 2), pi(pm + 3));
+  Vec3<Interval> pl = Vec3<Interval>(detail::cast3<Interval>(site.p) + detail::mul(detail::cast3<Interval>(site.R), c));
+  std::vector<double> d(static_cast<size_t>(site.body + 1));
+  for (int l = site.body; l >= 0; --l) {
+    const ChainJoint& j = m.joints[static_cast<size_t>(l)];
+    if (j.kind != JointKind::Revolute) return {};
+    d[static_cast<size_t>(l)] = norm3(detail::cross(detail::cast3<Interval>(j.axis), pl)).hi();
+    if (l > 0) pl = step[static_cast<size_t>(l)].p + detail::mul(step[static_cast<size_t>(l)].R, pl);  // into body l - 1
+  }
+  return d;
+}
+// alpha_M1 for a point-mass payload of mass m at c (in its link's frame), the only uncertain body
+// parameters: M_pi = M-bar + m J^T J with J (3 x n) the Jacobian of the payload's point, here in
+// its body's frame (X below does not depend on the frame). With
+//   Y = M-bar^-1 J^T (n x 3),   G = J Y (3 x 3, symmetric),   P(m) = m (I + m G)^-1,
+// M_pi Y P = J^T (I + m G) P = m J^T, so Woodbury's identity gives
+//   X = M_pi^-1 M-bar - I = -M_pi^-1 m J^T J = -Y P J,                                       (8)
+// and det M_pi = det M-bar det(I + m G) (Sylvester): the solves below prove M_pi regular. The
+// mass enters through the 3 x 3 P only, not through an n x n solve with M_pi over the mass's
+// range, whose interval hull (the wrist's entries growing many times over) swamps the solve.
+// dP/dm = (I + m G)^-2 >= 0, so P is Loewner-increasing in m (payloadMassTerm).
 template <class S> struct PayloadWoodbury {
   MatX<S> J, Y, G;
 };
@@ -905,6 +925,45 @@ IMatrix payloadJacobianOver(const BoundsProblem& p, const VariableLayout& L, con
 double payloadJacobianNorm2Over(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
   return std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
                   payloadJacobianNorm2(p, L.payload, VecX<Interval>(box.tail(L.np))));
+}
+
+// alpha_dC's payload cap over a box of its layout: ||J||^2 <= j2 and ||a|| <= kappa ||theta_dot||^2
+// at every point of the box (a, J: payloadAccelerationGain's), both +inf where not formed.
+// - j2: the smaller of payloadJacobianNorm2Over and ||J||_F^2 <= sum_l d_l^2 (payloadAxisDistances).
+// - kappa: for i <= l the point's Hessian is d^2 p / dtheta_i dtheta_l = z_i x J_l (a turn about
+//   an earlier axis turns z_l and r_l with it), so for unit speeds u
+//     a = sum_{i, l} u_i u_l z_min(i, l) x J_max(i, l),   ||a|| <= |u|^T D |u| <= lambda_max(D),
+//   D_il = ||z_min(i, l)|| d_max(i, l) >= 0, so lambda_max(D) = ||D|| grows with its entries. The
+//   box's own distances from the axes, where payloadAccelerationGain has the chain's reaches
+//   rho_l >= ||p - o_l|| at every configuration; the smaller is taken.
+struct PayloadCap {
+  double j2 = kInf, kappa = kInf;
+};
+PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  PayloadCap cap;
+  if (L.payload.body < 0) return cap;
+  const VecX<Interval> pi = box.tail(L.np);
+  cap.kappa = payloadAccelerationGain(p, L.payload, pi);
+  if (!std::isfinite(cap.kappa)) return cap;  // a prismatic joint
+  VecX<Interval> q = box.head(L.n);
+  zeroInvariantAngles(L, q);
+  const std::vector<RelFrame<Interval>> step = jointSteps(p.robot(), q, 1);
+  cap.j2 = payloadJacobianNorm2Over(p, L, box, payloadJacobian<Interval>(p, L.payload, step, pi));
+  const std::vector<double> d = payloadAxisDistances(p, L.payload, step, pi);
+  const Eigen::Index k = static_cast<Eigen::Index>(d.size());
+  IMatrix D(k, k);
+  Interval f2(0.0);
+  for (Eigen::Index l = 0; l < k; ++l) {
+    f2 += sqr(Interval(d[static_cast<size_t>(l)]));
+    for (Eigen::Index i = 0; i <= l; ++i) {
+      const Interval zn = norm3(detail::cast3<Interval>(p.robot().joints[static_cast<size_t>(i)].axis));
+      D(i, l) = D(l, i) = Interval((zn * Interval(d[static_cast<size_t>(l)])).hi());
+    }
+  }
+  cap.j2 = std::min(cap.j2, f2.hi());
+  const double ld = symmetricEigenvalueBounds(D).max_upper;
+  if (ld >= 0.0 && std::isfinite(ld)) cap.kappa = std::min(cap.kappa, ld);
+  return cap;
 }
 
 // C-bar(theta, theta_dot) - C_pi(theta, theta_dot) without friction, with or without gravity's
@@ -2545,18 +2604,15 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   // by a few per cent near its worst case, and this part doubled the bound). `split` gets the
   // angle to bisect for this bound.
   // For a point-mass payload, the only change to the bodies: ||Q[u, u]|| <= m ||J|| kappa for unit
-  // speeds at every configuration (payloadAccelerationGain), m the vertex's largest mass and ||J||
-  // the box's bound (J J^T's enclosure, or payloadJacobianNorm2 where it is wide). Formed once per
-  // box, where a ball bound is first asked for; +inf without such a payload
+  // speeds over the box (payloadCapOver), m the vertex's largest mass. Formed once per box, where a
+  // ball bound is first asked for; +inf without such a payload
   double jk = -1.0;  // ||J|| kappa, not yet formed
   auto qcapOf = [&](int bv) {
     if (jk < 0.0) {
       jk = kInf;
-      const double gain = L.payload.body >= 0 ? payloadAccelerationGain(p, L.payload, VecX<Interval>(box.tail(L.np))) : kInf;
-      if (std::isfinite(gain)) {
-        const double j2 = payloadJacobianNorm2Over(p, L, box, payloadJacobianOver(p, L, box));
-        if (std::isfinite(j2)) jk = (sqrt_nonneg(Interval(std::max(j2, 0.0))) * Interval(gain)).hi();
-      }
+      const PayloadCap cap = payloadCapOver(p, L, box);
+      if (std::isfinite(cap.j2) && std::isfinite(cap.kappa))
+        jk = (sqrt_nonneg(Interval(std::max(cap.j2, 0.0))) * Interval(cap.kappa)).hi();
     }
     if (!std::isfinite(jk)) return kInf;
     return (Interval(bodyPi[static_cast<size_t>(bv)](p.uncertainty->payloadMass()).mag()) * Interval(jk)).hi();
@@ -4405,6 +4461,10 @@ double testing::payloadChordBound(const BoundsProblem& p, const VecX<Interval>& 
   return chord;
 }
 
+std::pair<double, double> testing::payloadCapOver(const BoundsProblem& p, const VecX<Interval>& box) {
+  const PayloadCap cap = cstab::payloadCapOver(p, layoutOf(p, QuantityKind::AlphaDC), box);
+  return {cap.j2, cap.kappa};
+}
 double testing::payloadAccelerationGain(const BoundsProblem& p) {
   if (!p.uncertain()) return kInf;
   return cstab::payloadAccelerationGain(p, payloadSite(p), p.uncertainty->box());  // the anonymous namespace's

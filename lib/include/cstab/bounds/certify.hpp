@@ -86,6 +86,9 @@ double frozenInertiaBound(const BoundsProblem& p, const VecX<Interval>& box, dou
 // over the whole uncertainty box: kappa with ||a|| <= kappa ||theta_dot||^2 at every configuration,
 // a the payload point's acceleration at theta_ddot = 0; +inf where none is formed.
 double payloadAccelerationGain(const BoundsProblem& p);
+// alpha_dC's cap over a box of its layout (payloadCapOver): {j2, kappa} with ||J||^2 <= j2 and
+// ||a|| <= kappa ||theta_dot||^2 at every point of the box; +inf where none is formed.
+std::pair<double, double> payloadCapOver(const BoundsProblem& p, const VecX<Interval>& box);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
