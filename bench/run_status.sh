@@ -10,8 +10,10 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
 out=bench/results/status
 mkdir -p "$out"
+# before README.txt is rewritten below, and without this run's own outputs
+dirty=$(git diff --quiet -- . ":(exclude)$out" 2>/dev/null || echo ' (with uncommitted changes)')
 {
-  echo "commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)')"
+  echo "commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$dirty"
   echo "date:   $(date -u '+%Y-%m-%d %H:%M UTC')"
   echo "cpu:    $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//') x $(nproc)"
   echo "cmd:    ./build/apps/cstab-certify data/problems/P.yaml --threads 2 --json $out/P.json $*"
