@@ -951,14 +951,14 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   cap.j2 = payloadJacobianNorm2Over(p, L, box, payloadJacobian<Interval>(p, L.payload, step, pi));
   const std::vector<double> d = payloadAxisDistances(p, L.payload, step, pi);
   const Eigen::Index k = static_cast<Eigen::Index>(d.size());
+  std::vector<Interval> zeta(d.size());  // ||z_i||
+  for (size_t i = 0; i < d.size(); ++i) zeta[i] = norm3(detail::cast3<Interval>(p.robot().joints[i].axis));
   IMatrix D(k, k);
   Interval f2(0.0);
   for (Eigen::Index l = 0; l < k; ++l) {
-    f2 += sqr(Interval(d[static_cast<size_t>(l)]));
-    for (Eigen::Index i = 0; i <= l; ++i) {
-      const Interval zn = norm3(detail::cast3<Interval>(p.robot().joints[static_cast<size_t>(i)].axis));
-      D(i, l) = D(l, i) = Interval((zn * Interval(d[static_cast<size_t>(l)])).hi());
-    }
+    const Interval dl(d[static_cast<size_t>(l)]);
+    f2 += sqr(dl);
+    for (Eigen::Index i = 0; i <= l; ++i) D(i, l) = D(l, i) = Interval((zeta[static_cast<size_t>(i)] * dl).hi());
   }
   cap.j2 = std::min(cap.j2, f2.hi());
   const double ld = symmetricEigenvalueBounds(D).max_upper;
