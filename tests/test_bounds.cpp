@@ -874,6 +874,22 @@ TEST_CASE("alpha_dC's bound over the speed ball holds on wide boxes and stays ne
   CHECK(puma <= 1.4);  // 1.24 with the ball bound, 1.62 without
 }
 
+// The payload point's position (centre of mass c in its link's frame) at q, from the forward
+// kinematics alone
+Eigen::Vector3d payloadPoint(const RobotModel& m, const PayloadSite& site, const Eigen::VectorXd& q, const Eigen::Vector3d& c) {
+  const ChainFrames<double> f = forwardKinematics<double>(m, q);
+  const size_t b = static_cast<size_t>(site.body);
+  return Eigen::Vector3d(f.p[b] + f.R[b] * (site.p + site.R * c));
+}
+// planar 2R with a point payload of 0..1 kg at the tool, 0.4 m beyond the elbow and 0.5 m beyond
+// the shoulder: the payload caps' closed forms
+std::string planar2rPayloadAtTool() {
+  return writeProblem("cstab-test-2r-payload.yaml", "planar2r.urdf",
+                      "base: base_link, tip: tool, task_space: [x, y]}\n"
+                      "workspace: {polygon: [[0.3, 0.1], [0.7, 0.1], [0.7, 0.5], [0.3, 0.5]], max_joint_speed: 1.0}\n"
+                      "uncertainty: {payload: {link: tool, mass: [0.0, 1.0], com: [0, 0, 0]}}\n");
+}
+
 TEST_CASE("the payload's acceleration gain bounds its point's velocity-product acceleration and meets a straight planar arm's",
           "[bounds][soundness]") {
   // alpha_dC's cap on C's quadratic part for a point-mass payload, m ||J|| kappa ||theta_dot||^2,
@@ -881,15 +897,10 @@ TEST_CASE("the payload's acceleration gain bounds its point's velocity-product a
   // 0 (payloadAccelerationGain). Checked against a computed here from the forward kinematics
   // alone, as the second central difference of the point's position along theta + t u (where
   // theta_ddot = 0), at random configurations of the joint limits, unit speeds and centres of mass
-  auto point = [](const RobotModel& m, const PayloadSite& site, const Eigen::VectorXd& q, const Eigen::Vector3d& c) {
-    const ChainFrames<double> f = forwardKinematics<double>(m, q);
-    const size_t b = static_cast<size_t>(site.body);
-    return Eigen::Vector3d(f.p[b] + f.R[b] * (site.p + site.R * c));
-  };
   auto accel = [&](const RobotModel& m, const PayloadSite& site, const Eigen::VectorXd& q, const Eigen::VectorXd& u,
                    const Eigen::Vector3d& c) {
     const double h = 1e-3;
-    return Eigen::Vector3d((point(m, site, q + h * u, c) - 2.0 * point(m, site, q, c) + point(m, site, q - h * u, c)) / (h * h));
+    return Eigen::Vector3d((payloadPoint(m, site, q + h * u, c) - 2.0 * payloadPoint(m, site, q, c) + payloadPoint(m, site, q - h * u, c)) / (h * h));
   };
   std::mt19937 rng(127);
   std::normal_distribution<double> g01(0.0, 1.0);
@@ -920,10 +931,7 @@ TEST_CASE("the payload's acceleration gain bounds its point's velocity-product a
   {  // planar 2R, the payload at the tool (0.4 m beyond the elbow, 0.5 m beyond the shoulder): at
      // theta_2 = 0 both centripetal terms point along the arm, ||a|| = u^T [[0.9, 0.4], [0.4, 0.4]] u
      // for u >= 0, and kappa is that matrix's lambda_max, attained at its Perron vector
-    const Setup s(writeProblem("cstab-test-2r-payload.yaml", "planar2r.urdf",
-                               "base: base_link, tip: tool, task_space: [x, y]}\n"
-                               "workspace: {polygon: [[0.3, 0.1], [0.7, 0.1], [0.7, 0.5], [0.3, 0.5]], max_joint_speed: 1.0}\n"
-                               "uncertainty: {payload: {link: tool, mass: [0.0, 1.0], com: [0, 0, 0]}}\n"));
+    const Setup s(planar2rPayloadAtTool());
     const PayloadSite site = layoutOf(s.bp, QuantityKind::AlphaDC).payload;
     REQUIRE(site.body == 1);
     Eigen::Matrix2d Q;
@@ -953,11 +961,6 @@ TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and
   // distances of the payload point from each axis. Checked against J and the point's Hessian
   // computed here by central differences of the forward kinematics alone, at random points of
   // random boxes, with the unit speeds that maximise ||a|| found by a projected gradient ascent
-  auto point = [](const RobotModel& m, const PayloadSite& site, const Eigen::VectorXd& q, const Eigen::Vector3d& c) {
-    const ChainFrames<double> f = forwardKinematics<double>(m, q);
-    const size_t b = static_cast<size_t>(site.body);
-    return Eigen::Vector3d(f.p[b] + f.R[b] * (site.p + site.R * c));
-  };
   struct Derivs {
     Eigen::MatrixXd J;                     // 3 x n
     std::vector<Eigen::Vector3d> H;        // n x n, row-major: d^2 p / dtheta_i dtheta_l
@@ -967,11 +970,11 @@ TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and
     const double h = 1e-4, h2 = 1e-3;
     Derivs d{Eigen::MatrixXd(3, n), std::vector<Eigen::Vector3d>(static_cast<size_t>(n * n))};
     auto e = [&](int i, double t) { Eigen::VectorXd x = Eigen::VectorXd::Zero(n); x(i) = t; return x; };
-    for (int i = 0; i < n; ++i) d.J.col(i) = (point(m, site, q + e(i, h), c) - point(m, site, q - e(i, h), c)) / (2.0 * h);
+    for (int i = 0; i < n; ++i) d.J.col(i) = (payloadPoint(m, site, q + e(i, h), c) - payloadPoint(m, site, q - e(i, h), c)) / (2.0 * h);
     for (int i = 0; i < n; ++i)
       for (int l = 0; l < n; ++l)
-        d.H[static_cast<size_t>(i * n + l)] = (point(m, site, q + e(i, h2) + e(l, h2), c) - point(m, site, q + e(i, h2) - e(l, h2), c) -
-                                               point(m, site, q - e(i, h2) + e(l, h2), c) + point(m, site, q - e(i, h2) - e(l, h2), c)) /
+        d.H[static_cast<size_t>(i * n + l)] = (payloadPoint(m, site, q + e(i, h2) + e(l, h2), c) - payloadPoint(m, site, q + e(i, h2) - e(l, h2), c) -
+                                               payloadPoint(m, site, q - e(i, h2) + e(l, h2), c) + payloadPoint(m, site, q - e(i, h2) - e(l, h2), c)) /
                                               (4.0 * h2 * h2);
     return d;
   };
@@ -1055,10 +1058,7 @@ TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and
   {  // planar 2R, the payload at the tool: at theta_2 = 0 the arm is straight, J has rank one (so
      // ||J||_F = ||J||) and every Hessian term points along it, so on the point box both are exact:
      // j2 = 0.9^2 + 0.4^2 and kappa = lambda_max([[0.9, 0.4], [0.4, 0.4]])
-    const Setup s(writeProblem("cstab-test-2r-payload-box.yaml", "planar2r.urdf",
-                               "base: base_link, tip: tool, task_space: [x, y]}\n"
-                               "workspace: {polygon: [[0.3, 0.1], [0.7, 0.1], [0.7, 0.5], [0.3, 0.5]], max_joint_speed: 1.0}\n"
-                               "uncertainty: {payload: {link: tool, mass: [0.0, 1.0], com: [0, 0, 0]}}\n"));
+    const Setup s(planar2rPayloadAtTool());
     VecX<Interval> box = domainBox(s.bp, QuantityKind::AlphaDC);
     box(0) = Interval(0.3);
     box(1) = Interval(0.0);
