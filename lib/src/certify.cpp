@@ -241,17 +241,17 @@ template <class S> void shiftToMassCentreJoint(const RobotModel& m, ChainFrames<
 bool lastJointInvariant(const BoundsProblem& p, QuantityKind k) {
   const RobotModel& m = p.robot();
   if (m.dof() < 2) return false;
+  if (k == QuantityKind::AlphaDC && p.uncertain())
+    // C-bar - C_pi is C of the difference bodies (C is linear in the body parameters), so only
+    // the last body's difference must be symmetric: the Panda's payload on its flange's axis,
+    // whatever the link itself is like. C(theta, theta_dot) of a symmetric last body does not
+    // depend on theta_n: it comes from M (Lagrange: dM/dt theta_dot - d(theta_dot^T M
+    // theta_dot / 2)/dtheta) and from the potential, whose last centre of mass lies on the
+    // axis; only theta_dot_n stays. Friction does not depend on theta.
+    return p.uncertainty->bodySymmetricAboutAxis(m, m.dof() - 1, true);
   if (k == QuantityKind::AlphaM || k == QuantityKind::AlphaM1 || k == QuantityKind::AlphaM2 || k == QuantityKind::AlphaDC) {
     const UncertainModel none;  // the nominal body
     const bool nominal = none.bodySymmetricAboutAxis(m, m.dof() - 1);
-    if (k == QuantityKind::AlphaDC && p.uncertain())
-      // C-bar - C_pi is C of the difference bodies (C is linear in the body parameters), so only
-      // the last body's difference must be symmetric: the Panda's payload on its flange's axis,
-      // whatever the link itself is like. C(theta, theta_dot) of a symmetric last body does not
-      // depend on theta_n: it comes from M (Lagrange: dM/dt theta_dot - d(theta_dot^T M
-      // theta_dot / 2)/dtheta) and from the potential, whose last centre of mass lies on the
-      // axis; only theta_dot_n stays. Friction does not depend on theta.
-      return p.uncertainty->bodySymmetricAboutAxis(m, m.dof() - 1, true);
     if (k == QuantityKind::AlphaM || !p.uncertain() || !nominal) return nominal;
     // M1 compares M-bar with M_pi, M_pi^-1 (M-bar - M_pi): both bodies must be symmetric.
     return p.uncertainty->bodySymmetricAboutAxis(m, m.dof() - 1);
@@ -784,10 +784,15 @@ MatX<S> payloadJacobian(const BoundsProblem& p, const PayloadSite& site, const s
 Interval norm3(const Vec3<Interval>& v) { return sqrt_nonneg(sqr(v(0)) + sqr(v(1)) + sqr(v(2))); }
 // Configuration-independent sizes along the chain up to the payload's body b, from the triangle
 // inequality: rho[i] >= ||p - o_i|| (the joint offsets between joint i and body b plus ||p|| in
-// b's frame) and zeta[i] = ||z_i|| (joint i's axis, rotated with its frame), for i = 0..b. False
-// (and nothing filled) with a prismatic joint among them.
-bool payloadReaches(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi, std::vector<Interval>& rho,
-                    std::vector<Interval>& zeta) {
+// b's frame) and zeta[i] = ||z_i|| (joint i's axis, rotated with its frame), for i = 0..b. `ok`
+// false (and nothing filled) without a payload body or with a prismatic joint up to it.
+struct PayloadReaches {
+  bool ok = false;
+  std::vector<Interval> rho, zeta;
+};
+PayloadReaches payloadReaches(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi) {
+  PayloadReaches out;
+  if (site.body < 0) return out;
   const RobotModel& m = p.robot();
   const int pm = p.uncertainty->payloadMass();
   const Vec3<Interval> c(Interval(pi(pm + 1).mag()), Interval(pi(pm + 2).mag()), Interval(pi(pm + 3).mag()));
@@ -795,23 +800,23 @@ bool payloadReaches(const BoundsProblem& p, const PayloadSite& site, const VecX<
   std::vector<Interval> r(static_cast<size_t>(site.body + 1)), z(r.size());
   for (int i = site.body; i >= 0; --i) {  // reach: from joint i's origin to the payload's point
     const ChainJoint& j = m.joints[static_cast<size_t>(i)];
-    if (j.kind != JointKind::Revolute) return false;
+    if (j.kind != JointKind::Revolute) return out;
     r[static_cast<size_t>(i)] = reach;
     z[static_cast<size_t>(i)] = norm3(detail::cast3<Interval>(j.axis));
     reach += norm3(detail::cast3<Interval>(j.p_origin));  // joint i's origin in body i-1's frame
   }
-  rho = std::move(r);
-  zeta = std::move(z);
-  return true;
+  out.ok = true;
+  out.rho = std::move(r);
+  out.zeta = std::move(z);
+  return out;
 }
 // An upper bound on ||J||^2 (payloadJacobian) at every configuration, for wide boxes where J's
 // interval enclosure is poor: column i is z_i x (p - o_i), so ||J||^2 <= ||J||_F^2 <= sum_i
-// ||z_i||^2 ||p - o_i||^2 with payloadReaches' sizes. +inf with a prismatic joint.
-double payloadJacobianNorm2(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi) {
-  std::vector<Interval> rho, zeta;
-  if (!payloadReaches(p, site, pi, rho, zeta)) return kInf;
+// ||z_i||^2 ||p - o_i||^2 with payloadReaches' sizes. +inf where they are not formed.
+double payloadJacobianNorm2(const PayloadReaches& pr) {
+  if (!pr.ok) return kInf;
   Interval f2(0.0);
-  for (size_t i = 0; i < rho.size(); ++i) f2 += sqr(zeta[i]) * sqr(rho[i]);
+  for (size_t i = 0; i < pr.rho.size(); ++i) f2 += sqr(pr.zeta[i]) * sqr(pr.rho[i]);
   return f2.hi();
 }
 // An upper bound kappa on ||a|| / ||theta_dot||^2 at every configuration, a the payload point's
@@ -824,18 +829,17 @@ double payloadJacobianNorm2(const BoundsProblem& p, const PayloadSite& site, con
 // ||omega|| ||r_i|| (split omega along z_i and across it: the two parts are orthogonal). So with
 // w_l = ||z_l|| |theta_dot_l| and ||omega_{i-1}|| <= sum_{l < i} w_l,
 //   ||a|| <= sum_i w_i [rho_i sum_{l < i} w_l + sum_{l >= i} w_l rho_l] = w^T Q w,  Q_il = rho_max(i, l),
-// and w^T Q w <= lambda_max(Q) ||w||^2 <= lambda_max(Q) max_l ||z_l||^2 ||theta_dot||^2. +inf with
-// a prismatic joint. Configuration-independent: it serves boxes wide in several angles, where
-// the interval recursion of C's coefficients wraps (the Panda's).
-double payloadAccelerationGain(const BoundsProblem& p, const PayloadSite& site, const VecX<Interval>& pi) {
-  std::vector<Interval> rho, zeta;
-  if (site.body < 0 || !payloadReaches(p, site, pi, rho, zeta)) return kInf;
-  const Eigen::Index k = static_cast<Eigen::Index>(rho.size());
+// and w^T Q w <= lambda_max(Q) ||w||^2 <= lambda_max(Q) max_l ||z_l||^2 ||theta_dot||^2. +inf
+// where payloadReaches' sizes are not formed. Configuration-independent: it serves boxes wide in
+// several angles, where the interval recursion of C's coefficients wraps (the Panda's).
+double payloadAccelerationGain(const PayloadReaches& pr) {
+  if (!pr.ok) return kInf;
+  const Eigen::Index k = static_cast<Eigen::Index>(pr.rho.size());
   IMatrix Q(k, k);
   double z2 = 0.0;  // max_l ||z_l||^2, rounded up
   for (Eigen::Index i = 0; i < k; ++i) {
-    z2 = std::max(z2, sqr(zeta[static_cast<size_t>(i)]).hi());
-    for (Eigen::Index l = 0; l < k; ++l) Q(i, l) = rho[static_cast<size_t>(std::max(i, l))];
+    z2 = std::max(z2, sqr(pr.zeta[static_cast<size_t>(i)]).hi());
+    for (Eigen::Index l = 0; l < k; ++l) Q(i, l) = pr.rho[static_cast<size_t>(std::max(i, l))];
   }
   const double lq = symmetricEigenvalueBounds(Q).max_upper;
   if (!(lq >= 0.0) || !std::isfinite(lq)) return kInf;
@@ -844,8 +848,8 @@ double payloadAccelerationGain(const BoundsProblem& p, const PayloadSite& site, 
 // Upper bounds d_l on ||J_l|| = ||z_l x (p - o_l)||, the payload point's distance from axis l
 // times ||z_l||, over a box of angles (step: jointSteps over it), each in body l's own frame,
 // where z_l is the joint's fixed axis and o_l = 0: the point's position there wraps only through
-// the joints l + 1..b, not through the whole chain as in one common frame. Empty with a
-// prismatic joint up to the payload's body b.
+// the joints l + 1..b, not through the whole chain as in one common frame. For a chain of
+// revolute joints up to the payload's body b (payloadReaches' `ok`).
 std::vector<double> payloadAxisDistances(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
                                          const VecX<Interval>& pi) {
   const RobotModel& m = p.robot();
@@ -854,9 +858,7 @@ std::vector<double> payloadAxisDistances(const BoundsProblem& p, const PayloadSi
   Vec3<Interval> pl = Vec3<Interval>(detail::cast3<Interval>(site.p) + detail::mul(detail::cast3<Interval>(site.R), c));
   std::vector<double> d(static_cast<size_t>(site.body + 1));
   for (int l = site.body; l >= 0; --l) {
-    const ChainJoint& j = m.joints[static_cast<size_t>(l)];
-    if (j.kind != JointKind::Revolute) return {};
-    d[static_cast<size_t>(l)] = norm3(detail::cross(detail::cast3<Interval>(j.axis), pl)).hi();
+    d[static_cast<size_t>(l)] = norm3(detail::cross(detail::cast3<Interval>(m.joints[static_cast<size_t>(l)].axis), pl)).hi();
     if (l > 0) pl = step[static_cast<size_t>(l)].p + detail::mul(step[static_cast<size_t>(l)].R, pl);  // into body l - 1
   }
   return d;
@@ -922,9 +924,8 @@ IMatrix payloadJacobianOver(const BoundsProblem& p, const VariableLayout& L, con
 }
 // ||J||^2 over the box, given J's enclosure there: the smaller of J J^T's eigenvalue bound and the
 // configuration-independent payloadJacobianNorm2 (the tighter one where J's enclosure is wide)
-double payloadJacobianNorm2Over(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, const IMatrix& J) {
-  return std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper,
-                  payloadJacobianNorm2(p, L.payload, VecX<Interval>(box.tail(L.np))));
+double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J) {
+  return std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper, payloadJacobianNorm2(pr));
 }
 
 // alpha_dC's payload cap over a box of its layout: ||J||^2 <= j2 and ||a|| <= kappa ||theta_dot||^2
@@ -943,16 +944,16 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   PayloadCap cap;
   if (L.payload.body < 0) return cap;
   const VecX<Interval> pi = box.tail(L.np);
-  cap.kappa = payloadAccelerationGain(p, L.payload, pi);
-  if (!std::isfinite(cap.kappa)) return cap;  // a prismatic joint
+  const PayloadReaches pr = payloadReaches(p, L.payload, pi);
+  if (!pr.ok) return cap;  // a prismatic joint
+  cap.kappa = payloadAccelerationGain(pr);
   VecX<Interval> q = box.head(L.n);
   zeroInvariantAngles(L, q);
   const std::vector<RelFrame<Interval>> step = jointSteps(p.robot(), q, 1);
-  cap.j2 = payloadJacobianNorm2Over(p, L, box, payloadJacobian<Interval>(p, L.payload, step, pi));
+  cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi));
   const std::vector<double> d = payloadAxisDistances(p, L.payload, step, pi);
   const Eigen::Index k = static_cast<Eigen::Index>(d.size());
-  std::vector<Interval> zeta(d.size());  // ||z_i||
-  for (size_t i = 0; i < d.size(); ++i) zeta[i] = norm3(detail::cast3<Interval>(p.robot().joints[i].axis));
+  const std::vector<Interval>& zeta = pr.zeta;  // ||z_i||
   IMatrix D(k, k);
   Interval f2(0.0);
   for (Eigen::Index l = 0; l < k; ++l) {
@@ -3806,7 +3807,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         //   ||X|| <= ||M_pi^-1 B|| ||B|| <= (alpha_M2 m lambda_max(J J^T))^1/2,
         // the square root of the ratio bound above (whose sigma_max(M-bar - M_pi) is m ||J||^2)
         const IMatrix J = payloadJacobianOver(p, L, box);
-        const double sJ = payloadJacobianNorm2Over(p, L, box, J);
+        const double sJ = payloadJacobianNorm2Over(payloadReaches(p, site, VecX<Interval>(box.tail(L.np))), J);
         const int im = L.n + L.nv + p.uncertainty->payloadMass();
         const Interval mtop(box(im).hi());
         // m ||J||^2 = sigma_max(M_pi - M-bar) <= smax, M's own enclosure in local frames: on the
@@ -4467,7 +4468,7 @@ std::pair<double, double> testing::payloadCapOver(const BoundsProblem& p, const 
 }
 double testing::payloadAccelerationGain(const BoundsProblem& p) {
   if (!p.uncertain()) return kInf;
-  return cstab::payloadAccelerationGain(p, payloadSite(p), p.uncertainty->box());  // the anonymous namespace's
+  return cstab::payloadAccelerationGain(payloadReaches(p, payloadSite(p), p.uncertainty->box()));  // the anonymous namespace's
 }
 double testing::payloadSchurFactor(const BoundsProblem& p, const VecX<Interval>& box) {
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
