@@ -2549,6 +2549,30 @@ TEST_CASE("theta_1 slices keep every configuration of W and an inside slice is i
   CHECK(classes[static_cast<int>(BoxClass::Boundary)] > 10);
 }
 
+// The largest of change(q0, q1, theta_dot, bodies) over 200 random configurations q0, speeds in
+// [-1, 1] and parameters of s's uncertainty set, q1 being q0 with theta_n moved to a random
+// angle: how much a quantity varies with the last joint (change: its relative size).
+template <class Change> double largestChangeWithLast(const Setup& s, unsigned seed, Change change) {
+  const VecX<Interval> P = s.u.box();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const VecX<Interval> lim = s.w.limitBox();
+  const Eigen::Index n = lim.size();
+  double worst = 0.0;
+  for (int t = 0; t < 200; ++t) {
+    Eigen::VectorXd q(n), qd(n), pi(P.size());
+    for (Eigen::Index i = 0; i < n; ++i) {
+      q(i) = lim(i).lo() + (lim(i).hi() - lim(i).lo()) * u01(rng);
+      qd(i) = 2.0 * u01(rng) - 1.0;
+    }
+    for (Eigen::Index i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
+    Eigen::VectorXd q1 = q;
+    q1(n - 1) = lim(n - 1).lo() + (lim(n - 1).hi() - lim(n - 1).lo()) * u01(rng);
+    worst = std::max(worst, change(q, q1, qd, s.u.bodies<double>(s.m, pi)));
+  }
+  return worst;
+}
+
 TEST_CASE("an axisymmetric last body: M, M_pi and C_pi do not depend on theta_n, and the check says so only where it holds",
           "[bounds][invariance]") {
   // alpha_M, alpha_M1, alpha_M2 and alpha_dC drop theta_n (VariableLayout::drop_last) where
@@ -2556,28 +2580,14 @@ TEST_CASE("an axisymmetric last body: M, M_pi and C_pi do not depend on theta_n,
   // pi: the PUMA's flange, whose payload sits on the axis. The invariance is checked here on
   // random configurations and parameters, independently of the check.
   auto variesWithLast = [](const Setup& s, unsigned seed) {  // max relative change of M_pi, C_pi as theta_n moves
-    const VecX<Interval> P = s.u.box();
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u01(0.0, 1.0);
-    const VecX<Interval> lim = s.w.limitBox();
-    double worst = 0.0;
-    for (int t = 0; t < 200; ++t) {
-      Eigen::VectorXd q(lim.size()), pi(P.size());
-      for (int i = 0; i < lim.size(); ++i) q(i) = lim(i).lo() + (lim(i).hi() - lim(i).lo()) * u01(rng);
-      for (int i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
-      Eigen::VectorXd qd(lim.size());
-      for (int i = 0; i < lim.size(); ++i) qd(i) = 2.0 * u01(rng) - 1.0;
-      const std::vector<BodyParams<double>> bodies = s.u.bodies<double>(s.m, pi);
-      const auto F0 = forwardKinematics<double>(s.m, q);
-      const Eigen::MatrixXd M0 = massMatrix(s.m, F0, bodies);
+    return largestChangeWithLast(s, seed, [&](const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const Eigen::VectorXd& qd,
+                                              const std::vector<BodyParams<double>>& bodies) {
+      const auto F0 = forwardKinematics<double>(s.m, q0), F1 = forwardKinematics<double>(s.m, q1);
+      const Eigen::MatrixXd M0 = massMatrix(s.m, F0, bodies), M1 = massMatrix(s.m, F1, bodies);
       const Eigen::VectorXd C0 = biasForces(s.m, F0, qd, s.m.gravity, bodies);  // alpha_dC drops theta_n too
-      q(lim.size() - 1) = lim(lim.size() - 1).lo() + (lim(lim.size() - 1).hi() - lim(lim.size() - 1).lo()) * u01(rng);
-      const auto F1 = forwardKinematics<double>(s.m, q);
-      const Eigen::MatrixXd M1 = massMatrix(s.m, F1, bodies);
       const Eigen::VectorXd C1 = biasForces(s.m, F1, qd, s.m.gravity, bodies);
-      worst = std::max({worst, (M1 - M0).norm() / M0.norm(), (C1 - C0).norm() / (1.0 + C0.norm())});
-    }
-    return worst;
+      return std::max((M1 - M0).norm() / M0.norm(), (C1 - C0).norm() / (1.0 + C0.norm()));
+    });
   };
   const Setup puma("data/problems/puma560.yaml");
   const int last = puma.m.dof() - 1;
@@ -2621,29 +2631,15 @@ TEST_CASE("alpha_dC drops theta_n where what pi changes in the last body is symm
   // symmetric (the test above). Checked here on random configurations, speeds and parameters,
   // independently of UncertainModel::bodySymmetricAboutAxis(..., changes_only).
   auto differenceVariesWithLast = [](const Setup& s, unsigned seed) {  // max relative change of C-bar - C_pi
-    const VecX<Interval> P = s.u.box();
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u01(0.0, 1.0);
-    const VecX<Interval> lim = s.w.limitBox();
-    const Eigen::Index n = lim.size();
-    double worst = 0.0;
-    for (int t = 0; t < 200; ++t) {
-      Eigen::VectorXd q(n), qd(n), pi(P.size());
-      for (Eigen::Index i = 0; i < n; ++i) {
-        q(i) = lim(i).lo() + (lim(i).hi() - lim(i).lo()) * u01(rng);
-        qd(i) = 2.0 * u01(rng) - 1.0;
-      }
-      for (Eigen::Index i = 0; i < P.size(); ++i) pi(i) = P(i).lo() + (P(i).hi() - P(i).lo()) * u01(rng);
-      const std::vector<BodyParams<double>> bodies = s.u.bodies<double>(s.m, pi);
+    return largestChangeWithLast(s, seed, [&](const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const Eigen::VectorXd& qd,
+                                              const std::vector<BodyParams<double>>& bodies) {
       auto delta = [&](const Eigen::VectorXd& at) {
         const auto F = forwardKinematics<double>(s.m, at);
         return Eigen::VectorXd(biasForces(s.m, F, qd, s.m.gravity) - biasForces(s.m, F, qd, s.m.gravity, bodies));
       };
-      const Eigen::VectorXd d0 = delta(q);
-      q(n - 1) = lim(n - 1).lo() + (lim(n - 1).hi() - lim(n - 1).lo()) * u01(rng);
-      worst = std::max(worst, (delta(q) - d0).norm() / (1e-3 + d0.norm()));
-    }
-    return worst;
+      const Eigen::VectorXd d0 = delta(q0);
+      return (delta(q1) - d0).norm() / (1e-3 + d0.norm());
+    });
   };
   const Setup panda("data/problems/panda.yaml");
   const int last = panda.m.dof() - 1;
