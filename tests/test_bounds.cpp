@@ -958,7 +958,7 @@ TEST_CASE("the payload's acceleration gain bounds its point's velocity-product a
 TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and is exact for a straight planar arm",
           "[bounds][soundness]") {
   // payloadCapOver: ||J||^2 <= j2 and ||a|| <= kappa ||theta_dot||^2 over a box, from the box's
-  // distances of the payload point from each axis. Checked against J and the point's Hessian
+  // distances of the payload point from each axis and J's Gram matrix. Checked against J and the point's Hessian
   // computed here by central differences of the forward kinematics alone, at random points of
   // random boxes, with the unit speeds that maximise ||a|| found by a projected gradient ascent
   struct Derivs {
@@ -1048,9 +1048,10 @@ TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and
       const double rj = std::exp(log_j / boxes), rk = std::exp(log_k / boxes);
       INFO(file << ", half-width " << half << ": geometric means of j2 / sampled max " << rj << ", kappa / sampled max " << rk
                 << "; " << below_global << " of " << boxes << " boxes below 0.9 of the configuration-free kappa " << global);
-      if (half < 0.1) {  // measured: j2 1.76 and 1.63, kappa 1.81 and 1.69 (Panda, PUMA); 40 and 32 boxes
+      if (half < 0.1) {  // measured: j2 1.26 and 1.09 (1.76 and 1.63 before the Gram bound), kappa 1.81 and
+                         // 1.69 (Panda, PUMA); 40 and 32 boxes
         CHECK(below_global > boxes / 2);
-        CHECK(rj <= 2.5);
+        CHECK(rj <= 1.5);
         CHECK(rk <= 2.5);
       }
     }
@@ -1074,7 +1075,17 @@ TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and
     box(1) = Interval(1.0);  // bent: the elbow's distance from the shoulder axis, |0.5 + 0.4 e^(i 1)|
     const double d1 = std::sqrt(0.25 + 0.16 + 0.4 * std::cos(1.0));
     Q(0, 0) = d1;
-    CHECK(testing::payloadCapOver(s.bp, box).second == Approx(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Q).eigenvalues()(1)).epsilon(1e-12));
+    const auto [j2_bent, kappa_bent] = testing::payloadCapOver(s.bp, box);
+    CHECK(kappa_bent == Approx(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Q).eigenvalues()(1)).epsilon(1e-12));
+    // and j2 is ||J||^2 = lambda_max(J^T J), J^T J = [[d1^2, r1 . r2], [r1 . r2, 0.16]] with r1 = 0.5 +
+    // 0.4 e^i and r2 = 0.4 e^i (the Gram matrix's bound, payloadGramNorm2), below ||J||_F^2 = d1^2 + 0.16
+    Eigen::Matrix2d G;
+    G << d1 * d1, 0.2 * std::cos(1.0) + 0.16, 0.2 * std::cos(1.0) + 0.16, 0.16;
+    const double jexact = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(G).eigenvalues()(1);
+    INFO("planar 2R bent: j2 " << j2_bent << " against " << jexact << ", ||J||_F^2 " << d1 * d1 + 0.16);
+    CHECK(j2_bent >= jexact * (1.0 - 1e-12));
+    CHECK(j2_bent == Approx(jexact).epsilon(1e-12));
+    CHECK(jexact < 0.96 * (d1 * d1 + 0.16));  // 0.748 against 0.786: the check above tells the two apart
   }
 }
 

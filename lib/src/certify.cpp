@@ -863,6 +863,50 @@ std::vector<double> payloadAxisDistances(const BoundsProblem& p, const PayloadSi
   }
   return d;
 }
+// An upper bound on ||J||^2 = lambda_max(G) over a box of angles (step: jointSteps over it), from
+// the Gram matrix G_il = J_i . J_l, which does not depend on the frame: each J_l = z_l x (p - o_l)
+// is formed in body l's own frame (as in payloadAxisDistances) and then only turned, as a free
+// vector, into the frames of the earlier bodies, so that J_i . J_l (i <= l) is taken in body i's
+// frame and wraps only through the joints i + 1..l. Both Weyl's bound on G's enclosure and
+// lambda_max of the entrywise magnitudes |G_il| <= A_il (Perron-Frobenius: rho(G) <= rho(|G|) <=
+// rho(A) = lambda_max(A) for a symmetric A >= 0) bound lambda_max(G); the smaller is taken, with
+// each |G_il| also capped by ||J_i|| ||J_l||. Where the columns are far from parallel this beats
+// the Frobenius norm sum_l d_l^2 (the Panda's top boxes after 60 s: sampled ||J||^2 0.81, ||J||_F^2
+// 1.20). For a chain of revolute joints up to the payload's body (payloadReaches' `ok`).
+double payloadGramNorm2(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
+                        const VecX<Interval>& pi) {
+  const RobotModel& m = p.robot();
+  const int pm = p.uncertainty->payloadMass(), b = site.body;
+  const Vec3<Interval> c(pi(pm + 1), pi(pm + 2), pi(pm + 3));
+  Vec3<Interval> pl = Vec3<Interval>(detail::cast3<Interval>(site.p) + detail::mul(detail::cast3<Interval>(site.R), c));
+  std::vector<Vec3<Interval>> col(static_cast<size_t>(b + 1));  // J_l in the current body's frame
+  IMatrix G(b + 1, b + 1);
+  std::vector<double> len(static_cast<size_t>(b + 1));  // ||J_l||, rounded up
+  for (int l = b; l >= 0; --l) {
+    const size_t ul = static_cast<size_t>(l);
+    col[ul] = detail::cross(detail::cast3<Interval>(m.joints[ul].axis), pl);  // o_l = 0 in body l's frame
+    len[ul] = norm3(col[ul]).hi();
+    for (int i = l; i <= b; ++i) {
+      const size_t ui = static_cast<size_t>(i);
+      const double cap = (Interval(len[ul]) * Interval(len[ui])).hi();
+      const Interval g = col[ul](0) * col[ui](0) + col[ul](1) * col[ui](1) + col[ul](2) * col[ui](2);
+      G(l, i) = G(i, l) = Interval(std::max(g.lo(), -cap), std::min(g.hi(), cap));
+    }
+    if (l == 0) break;
+    const RelFrame<Interval>& st = step[ul];  // into body l - 1
+    pl = st.p + detail::mul(st.R, pl);
+    for (int i = l; i <= b; ++i) col[static_cast<size_t>(i)] = detail::mul(st.R, col[static_cast<size_t>(i)]);
+  }
+  IMatrix A(b + 1, b + 1);
+  for (int i = 0; i <= b; ++i)
+    for (int l = 0; l <= b; ++l) A(i, l) = Interval(G(i, l).mag());
+  try {
+    return std::min(symmetricEigenvalueBounds(G).max_upper, symmetricEigenvalueBounds(A).max_upper);
+  } catch (const InconclusiveBound&) {
+    return kInf;
+  }
+}
+
 // alpha_M1 for a point-mass payload of mass m at c (in its link's frame), the only uncertain body
 // parameters: M_pi = M-bar + m J^T J with J (3 x n) the Jacobian of the payload's point, here in
 // its body's frame (X below does not depend on the frame). With
@@ -930,7 +974,8 @@ double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J) {
 
 // alpha_dC's payload cap over a box of its layout: ||J||^2 <= j2 and ||a|| <= kappa ||theta_dot||^2
 // at every point of the box (a, J: payloadAccelerationGain's), both +inf where not formed.
-// - j2: the smaller of payloadJacobianNorm2Over and ||J||_F^2 <= sum_l d_l^2 (payloadAxisDistances).
+// - j2: the smallest of payloadJacobianNorm2Over, ||J||_F^2 <= sum_l d_l^2 (payloadAxisDistances)
+//   and the Gram matrix's bound (payloadGramNorm2).
 // - kappa: for i <= l the point's Hessian is d^2 p / dtheta_i dtheta_l = z_i x J_l (a turn about
 //   an earlier axis turns z_l and r_l with it), so for unit speeds u
 //     a = sum_{i, l} u_i u_l z_min(i, l) x J_max(i, l),   ||a|| <= |u|^T D |u| <= lambda_max(D),
@@ -961,7 +1006,7 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
     f2 += sqr(dl);
     for (Eigen::Index i = 0; i <= l; ++i) D(i, l) = D(l, i) = Interval((zeta[static_cast<size_t>(i)] * dl).hi());
   }
-  cap.j2 = std::min(cap.j2, f2.hi());
+  cap.j2 = std::min({cap.j2, f2.hi(), payloadGramNorm2(p, L.payload, step, pi)});
   const double ld = symmetricEigenvalueBounds(D).max_upper;
   if (ld >= 0.0 && std::isfinite(ld)) cap.kappa = std::min(cap.kappa, ld);
   return cap;
