@@ -960,11 +960,15 @@ template <class S> void zeroInvariantAngles(const VariableLayout& L, VecX<S>& q)
   if (L.drop_first) q(0) = S(0.0);
   if (L.drop_last) q(L.n - 1) = S(0.0);
 }
-// J's interval enclosure over a box of alpha_M1's layout (the angles that M does not depend on at 0)
-IMatrix payloadJacobianOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+// The joint steps over a box's angles (those the quantity does not depend on at 0)
+std::vector<RelFrame<Interval>> payloadStepsOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   VecX<Interval> q = box.head(L.n);
   zeroInvariantAngles(L, q);
-  return payloadJacobian<Interval>(p, L.payload, jointSteps(p.robot(), q, 1), VecX<Interval>(box.tail(L.np)));
+  return jointSteps(p.robot(), q, 1);
+}
+// J's interval enclosure over a box of alpha_M1's layout
+IMatrix payloadJacobianOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  return payloadJacobian<Interval>(p, L.payload, payloadStepsOver(p, L, box), VecX<Interval>(box.tail(L.np)));
 }
 // ||J||^2 over the box, given J's enclosure there: the smaller of J J^T's eigenvalue bound and the
 // configuration-independent payloadJacobianNorm2 (the tighter one where J's enclosure is wide)
@@ -992,9 +996,7 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   const PayloadReaches pr = payloadReaches(p, L.payload, pi);
   if (!pr.ok) return cap;  // a prismatic joint
   cap.kappa = payloadAccelerationGain(pr);
-  VecX<Interval> q = box.head(L.n);
-  zeroInvariantAngles(L, q);
-  const std::vector<RelFrame<Interval>> step = jointSteps(p.robot(), q, 1);
+  const std::vector<RelFrame<Interval>> step = payloadStepsOver(p, L, box);
   cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi));
   const std::vector<double> d = payloadAxisDistances(p, L.payload, step, pi);
   const Eigen::Index k = static_cast<Eigen::Index>(d.size());
@@ -3851,8 +3853,12 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         // B^T M_pi^-1 B <= I and B^T M_pi^-2 B <= lambda_max(M_pi^-1) B^T M_pi^-1 B: hence
         //   ||X|| <= ||M_pi^-1 B|| ||B|| <= (alpha_M2 m lambda_max(J J^T))^1/2,
         // the square root of the ratio bound above (whose sigma_max(M-bar - M_pi) is m ||J||^2)
-        const IMatrix J = payloadJacobianOver(p, L, box);
-        const double sJ = payloadJacobianNorm2Over(payloadReaches(p, site, VecX<Interval>(box.tail(L.np))), J);
+        const VecX<Interval> pib = box.tail(L.np);
+        const std::vector<RelFrame<Interval>> steps = payloadStepsOver(p, L, box);
+        const IMatrix J = payloadJacobian<Interval>(p, site, steps, pib);
+        const PayloadReaches reaches = payloadReaches(p, site, pib);
+        double sJ = payloadJacobianNorm2Over(reaches, J);
+        if (reaches.ok) sJ = std::min(sJ, payloadGramNorm2(p, site, steps, pib));  // a chain of revolute joints
         const int im = L.n + L.nv + p.uncertainty->payloadMass();
         const Interval mtop(box(im).hi());
         // m ||J||^2 = sigma_max(M_pi - M-bar) <= smax, M's own enclosure in local frames: on the
