@@ -872,9 +872,10 @@ std::vector<double> payloadAxisDistances(const BoundsProblem& p, const PayloadSi
 // rho(A) = lambda_max(A) for a symmetric A >= 0) bound lambda_max(G); the smaller is taken, with
 // each |G_il| also capped by ||J_i|| ||J_l||. Where the columns are far from parallel this beats
 // the Frobenius norm sum_l d_l^2 (the Panda's top boxes after 60 s: sampled ||J||^2 0.81, ||J||_F^2
-// 1.20). For a chain of revolute joints up to the payload's body (payloadReaches' `ok`).
+// 1.20). For a chain of revolute joints up to the payload's body (payloadReaches' `ok`); +inf where
+// no bound is formed.
 double payloadGramNorm2(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
-                        const VecX<Interval>& pi) {
+                        const VecX<Interval>& pi) try {
   const RobotModel& m = p.robot();
   const int pm = p.uncertainty->payloadMass(), b = site.body;
   const Vec3<Interval> c(pi(pm + 1), pi(pm + 2), pi(pm + 3));
@@ -900,11 +901,9 @@ double payloadGramNorm2(const BoundsProblem& p, const PayloadSite& site, const s
   IMatrix A(b + 1, b + 1);
   for (int i = 0; i <= b; ++i)
     for (int l = 0; l <= b; ++l) A(i, l) = Interval(G(i, l).mag());
-  try {
-    return std::min(symmetricEigenvalueBounds(G).max_upper, symmetricEigenvalueBounds(A).max_upper);
-  } catch (const InconclusiveBound&) {
-    return kInf;
-  }
+  return std::min(symmetricEigenvalueBounds(G).max_upper, symmetricEigenvalueBounds(A).max_upper);
+} catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound
+  return kInf;
 }
 
 // alpha_M1 for a point-mass payload of mass m at c (in its link's frame), the only uncertain body
