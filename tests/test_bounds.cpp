@@ -952,7 +952,8 @@ TEST_CASE("the payload's acceleration gain bounds its point's velocity-product a
   const double ratio = dcWideBoxesHold("data/problems/panda.yaml", 0.3, 6, 137, &checked);
   INFO("Panda, half-width 0.3: upper / sampled maximum, geometric mean " << ratio);
   CHECK(checked > 1000);
-  CHECK(ratio <= 2.1);  // 1.84 since theta_7 is dropped and the cap uses the box (2026-12-25); 2.05 with the configuration-free cap, 3.76 without
+  CHECK(ratio <= 2.0);  // 1.81 with J's Gram matrix in the cap; 1.84 since theta_7 is dropped and the cap uses the box
+                        // (2026-12-25); 2.05 with the configuration-free cap, 3.76 without
 }
 
 TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and is exact for a straight planar arm",
