@@ -1079,7 +1079,7 @@ TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and
     const auto [j2_bent, kappa_bent] = testing::payloadCapOver(s.bp, box);
     CHECK(kappa_bent == Approx(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Q).eigenvalues()(1)).epsilon(1e-12));
     // and j2 is ||J||^2 = lambda_max(J^T J), J^T J = [[d1^2, r1 . r2], [r1 . r2, 0.16]] with r1 = 0.5 +
-    // 0.4 e^i and r2 = 0.4 e^i (the Gram matrix's bound, payloadGramNorm2), below ||J||_F^2 = d1^2 + 0.16
+    // 0.4 e^i and r2 = 0.4 e^i (the Gram matrix's bound, payloadColumns), below ||J||_F^2 = d1^2 + 0.16
     Eigen::Matrix2d G;
     G << d1 * d1, 0.2 * std::cos(1.0) + 0.16, 0.2 * std::cos(1.0) + 0.16, 0.16;
     const double jexact = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(G).eigenvalues()(1);

@@ -845,67 +845,65 @@ double payloadAccelerationGain(const PayloadReaches& pr) {
   if (!(lq >= 0.0) || !std::isfinite(lq)) return kInf;
   return (Interval(lq) * Interval(z2)).hi();
 }
-// Upper bounds d_l on ||J_l|| = ||z_l x (p - o_l)||, the payload point's distance from axis l
-// times ||z_l||, over a box of angles (step: jointSteps over it), each in body l's own frame,
-// where z_l is the joint's fixed axis and o_l = 0: the point's position there wraps only through
-// the joints l + 1..b, not through the whole chain as in one common frame. For a chain of
-// revolute joints up to the payload's body b (payloadReaches' `ok`).
-std::vector<double> payloadAxisDistances(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
-                                         const VecX<Interval>& pi) {
-  const RobotModel& m = p.robot();
-  const int pm = p.uncertainty->payloadMass();
-  const Vec3<Interval> c(pi(pm + 1), pi(pm + 2), pi(pm + 3));
-  Vec3<Interval> pl = Vec3<Interval>(detail::cast3<Interval>(site.p) + detail::mul(detail::cast3<Interval>(site.R), c));
-  std::vector<double> d(static_cast<size_t>(site.body + 1));
-  for (int l = site.body; l >= 0; --l) {
-    d[static_cast<size_t>(l)] = norm3(detail::cross(detail::cast3<Interval>(m.joints[static_cast<size_t>(l)].axis), pl)).hi();
-    if (l > 0) pl = step[static_cast<size_t>(l)].p + detail::mul(step[static_cast<size_t>(l)].R, pl);  // into body l - 1
-  }
-  return d;
-}
-// An upper bound on ||J||^2 = lambda_max(G) over a box of angles (step: jointSteps over it), from
-// the Gram matrix G_il = J_i . J_l, which does not depend on the frame: each J_l = z_l x (p - o_l)
-// is formed in body l's own frame (as in payloadAxisDistances) and then only turned, as a free
-// vector, into the frames of the earlier bodies, so that J_i . J_l (i <= l) is taken in body i's
-// frame and wraps only through the joints i + 1..l. Both Weyl's bound on G's enclosure and
-// lambda_max of the entrywise magnitudes |G_il| <= A_il (Perron-Frobenius: rho(G) <= rho(|G|) <=
-// rho(A) = lambda_max(A) for a symmetric A >= 0) bound lambda_max(G); the smaller is taken, with
-// each |G_il| also capped by ||J_i|| ||J_l||. Where the columns are far from parallel this beats
-// the Frobenius norm sum_l d_l^2 (the Panda's top boxes after 60 s: sampled ||J||^2 0.81, ||J||_F^2
-// 1.20). For a chain of revolute joints up to the payload's body (payloadReaches' `ok`); +inf where
-// no bound is formed.
-double payloadGramNorm2(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
-                        const VecX<Interval>& pi) try {
+// Bounds on the columns J_l = z_l x (p - o_l) of the payload point's Jacobian over a box of angles
+// (step: jointSteps over it), for a chain of revolute joints up to the payload's body b
+// (payloadReaches' `ok`):
+// - d_l >= ||J_l||, the point's distance from axis l times ||z_l||. Each J_l is formed in body l's
+//   own frame, where z_l is the joint's fixed axis and o_l = 0: the point's position there wraps
+//   only through the joints l + 1..b, not through the whole chain as in one common frame.
+// - gram >= ||J||^2 = lambda_max(G), from the Gram matrix G_il = J_i . J_l, which does not depend
+//   on the frame: each J_l is then only turned, as a free vector, into the frames of the earlier
+//   bodies, so that J_i . J_l (i <= l) is taken in body i's frame and wraps only through the
+//   joints i + 1..l. Both Weyl's bound on G's enclosure and lambda_max of the entrywise
+//   magnitudes |G_il| <= A_il (Perron-Frobenius: rho(G) <= rho(|G|) <= rho(A) = lambda_max(A)
+//   for a symmetric A >= 0) bound lambda_max(G); the smaller is taken, with each |G_il| also
+//   capped by d_i d_l. Where the columns are far from parallel this beats the Frobenius norm
+//   sum_l d_l^2 (the Panda's top boxes after 60 s: sampled ||J||^2 0.81, ||J||_F^2 1.20). +inf
+//   where no bound is formed.
+struct PayloadColumns {
+  std::vector<double> d;
+  double gram = kInf;
+};
+PayloadColumns payloadColumns(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
+                              const VecX<Interval>& pi) {
   const RobotModel& m = p.robot();
   const int pm = p.uncertainty->payloadMass(), b = site.body;
   const Vec3<Interval> c(pi(pm + 1), pi(pm + 2), pi(pm + 3));
   Vec3<Interval> pl = Vec3<Interval>(detail::cast3<Interval>(site.p) + detail::mul(detail::cast3<Interval>(site.R), c));
+  PayloadColumns out;
+  out.d.resize(static_cast<size_t>(b + 1));
   std::vector<Vec3<Interval>> col(static_cast<size_t>(b + 1));  // J_l in the current body's frame
   IMatrix G(b + 1, b + 1);
-  std::vector<double> len(static_cast<size_t>(b + 1));  // ||J_l||, rounded up
+  bool gram = true;  // every entry of G enclosed
   for (int l = b; l >= 0; --l) {
     const size_t ul = static_cast<size_t>(l);
     col[ul] = detail::cross(detail::cast3<Interval>(m.joints[ul].axis), pl);  // o_l = 0 in body l's frame
-    len[ul] = norm3(col[ul]).hi();
+    out.d[ul] = norm3(col[ul]).hi();
     for (int i = l; i <= b; ++i) {
       const size_t ui = static_cast<size_t>(i);
-      const double cap = (Interval(len[ul]) * Interval(len[ui])).hi();
+      const double cap = (Interval(out.d[ul]) * Interval(out.d[ui])).hi();
       const Interval g = col[ul](0) * col[ui](0) + col[ul](1) * col[ui](1) + col[ul](2) * col[ui](2);
-      G(l, i) = G(i, l) = Interval(std::max(g.lo(), -cap), std::min(g.hi(), cap));
+      const double lo = std::max(g.lo(), -cap), hi = std::min(g.hi(), cap);
+      if (lo <= hi)
+        G(l, i) = G(i, l) = Interval(lo, hi);
+      else
+        gram = false;  // NaN bounds: no Gram bound
     }
     if (l == 0) break;
     const RelFrame<Interval>& st = step[ul];  // into body l - 1
     pl = st.p + detail::mul(st.R, pl);
     for (int i = l; i <= b; ++i) col[static_cast<size_t>(i)] = detail::mul(st.R, col[static_cast<size_t>(i)]);
   }
+  if (!gram) return out;
   IMatrix A(b + 1, b + 1);
   for (int i = 0; i <= b; ++i)
     for (int l = 0; l <= b; ++l) A(i, l) = Interval(G(i, l).mag());
-  return std::min(symmetricEigenvalueBounds(G).max_upper, symmetricEigenvalueBounds(A).max_upper);
-} catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound
-  return kInf;
+  try {
+    out.gram = std::min(symmetricEigenvalueBounds(G).max_upper, symmetricEigenvalueBounds(A).max_upper);
+  } catch (const std::domain_error&) {  // InconclusiveBound: no Gram bound
+  }
+  return out;
 }
-
 // alpha_M1 for a point-mass payload of mass m at c (in its link's frame), the only uncertain body
 // parameters: M_pi = M-bar + m J^T J with J (3 x n) the Jacobian of the payload's point, here in
 // its body's frame (X below does not depend on the frame). With
@@ -977,8 +975,8 @@ double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J) {
 
 // alpha_dC's payload cap over a box of its layout: ||J||^2 <= j2 and ||a|| <= kappa ||theta_dot||^2
 // at every point of the box (a, J: payloadAccelerationGain's), both +inf where not formed.
-// - j2: the smallest of payloadJacobianNorm2Over, ||J||_F^2 <= sum_l d_l^2 (payloadAxisDistances)
-//   and the Gram matrix's bound (payloadGramNorm2).
+// - j2: the smallest of payloadJacobianNorm2Over, ||J||_F^2 <= sum_l d_l^2 and the Gram matrix's
+//   bound (payloadColumns).
 // - kappa: for i <= l the point's Hessian is d^2 p / dtheta_i dtheta_l = z_i x J_l (a turn about
 //   an earlier axis turns z_l and r_l with it), so for unit speeds u
 //     a = sum_{i, l} u_i u_l z_min(i, l) x J_max(i, l),   ||a|| <= |u|^T D |u| <= lambda_max(D),
@@ -997,7 +995,8 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   cap.kappa = payloadAccelerationGain(pr);
   const std::vector<RelFrame<Interval>> step = payloadStepsOver(p, L, box);
   cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi));
-  const std::vector<double> d = payloadAxisDistances(p, L.payload, step, pi);
+  const PayloadColumns cols = payloadColumns(p, L.payload, step, pi);
+  const std::vector<double>& d = cols.d;
   const Eigen::Index k = static_cast<Eigen::Index>(d.size());
   const std::vector<Interval>& zeta = pr.zeta;  // ||z_i||
   IMatrix D(k, k);
@@ -1007,7 +1006,7 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
     f2 += sqr(dl);
     for (Eigen::Index i = 0; i <= l; ++i) D(i, l) = D(l, i) = Interval((zeta[static_cast<size_t>(i)] * dl).hi());
   }
-  cap.j2 = std::min({cap.j2, f2.hi(), payloadGramNorm2(p, L.payload, step, pi)});
+  cap.j2 = std::min({cap.j2, f2.hi(), cols.gram});
   const double ld = symmetricEigenvalueBounds(D).max_upper;
   if (ld >= 0.0 && std::isfinite(ld)) cap.kappa = std::min(cap.kappa, ld);
   return cap;
@@ -3857,7 +3856,7 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         const IMatrix J = payloadJacobian<Interval>(p, site, steps, pib);
         const PayloadReaches reaches = payloadReaches(p, site, pib);
         double sJ = payloadJacobianNorm2Over(reaches, J);
-        if (reaches.ok) sJ = std::min(sJ, payloadGramNorm2(p, site, steps, pib));  // a chain of revolute joints
+        if (reaches.ok) sJ = std::min(sJ, payloadColumns(p, site, steps, pib).gram);  // a chain of revolute joints
         const int im = L.n + L.nv + p.uncertainty->payloadMass();
         const Interval mtop(box(im).hi());
         // m ||J||^2 = sigma_max(M_pi - M-bar) <= smax, M's own enclosure in local frames: on the
