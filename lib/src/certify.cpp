@@ -2656,9 +2656,12 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   auto qcapOf = [&](int bv) {
     if (jk < 0.0) {
       jk = kInf;
-      const PayloadCap cap = payloadCapOver(p, L, box);
-      if (std::isfinite(cap.j2) && std::isfinite(cap.kappa))
-        jk = (sqrt_nonneg(Interval(std::max(cap.j2, 0.0))) * Interval(cap.kappa)).hi();
+      try {
+        const PayloadCap cap = payloadCapOver(p, L, box);
+        if (std::isfinite(cap.j2) && std::isfinite(cap.kappa))
+          jk = (sqrt_nonneg(Interval(std::max(cap.j2, 0.0))) * Interval(cap.kappa)).hi();
+      } catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound: no cap
+      }
     }
     if (!std::isfinite(jk)) return kInf;
     return (Interval(bodyPi[static_cast<size_t>(bv)](p.uncertainty->payloadMass()).mag()) * Interval(jk)).hi();
