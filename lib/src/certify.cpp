@@ -967,16 +967,17 @@ std::vector<RelFrame<Interval>> payloadStepsOver(const BoundsProblem& p, const V
 IMatrix payloadJacobianOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   return payloadJacobian<Interval>(p, L.payload, payloadStepsOver(p, L, box), VecX<Interval>(box.tail(L.np)));
 }
-// ||J||^2 over the box, given J's enclosure there: the smaller of J J^T's eigenvalue bound and the
-// configuration-independent payloadJacobianNorm2 (the tighter one where J's enclosure is wide)
-double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J) {
-  return std::min(symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper, payloadJacobianNorm2(pr));
+// ||J||^2 over the box, given J's enclosure there and its columns' bounds: the smallest of J J^T's
+// eigenvalue bound, the configuration-independent payloadJacobianNorm2 (the tighter one where J's
+// enclosure is wide) and the Gram matrix's bound (payloadColumns)
+double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J, const PayloadColumns& cols) {
+  return std::min({symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper, payloadJacobianNorm2(pr), cols.gram});
 }
 
 // alpha_dC's payload cap over a box of its layout: ||J||^2 <= j2 and ||a|| <= kappa ||theta_dot||^2
 // at every point of the box (a, J: payloadAccelerationGain's), both +inf where not formed.
-// - j2: the smallest of payloadJacobianNorm2Over, ||J||_F^2 <= sum_l d_l^2 and the Gram matrix's
-//   bound (payloadColumns).
+// - j2: the smaller of payloadJacobianNorm2Over (with the Gram matrix's bound) and ||J||_F^2 <=
+//   sum_l d_l^2 (payloadColumns).
 // - kappa: for i <= l the point's Hessian is d^2 p / dtheta_i dtheta_l = z_i x J_l (a turn about
 //   an earlier axis turns z_l and r_l with it), so for unit speeds u
 //     a = sum_{i, l} u_i u_l z_min(i, l) x J_max(i, l),   ||a|| <= |u|^T D |u| <= lambda_max(D),
@@ -994,8 +995,8 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   if (!pr.ok) return cap;  // a prismatic joint
   cap.kappa = payloadAccelerationGain(pr);
   const std::vector<RelFrame<Interval>> step = payloadStepsOver(p, L, box);
-  cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi));
   const PayloadColumns cols = payloadColumns(p, L.payload, step, pi);
+  cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi), cols);
   const std::vector<double>& d = cols.d;
   const Eigen::Index k = static_cast<Eigen::Index>(d.size());
   const std::vector<Interval>& zeta = pr.zeta;  // ||z_i||
@@ -1006,7 +1007,7 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
     f2 += sqr(dl);
     for (Eigen::Index i = 0; i <= l; ++i) D(i, l) = D(l, i) = Interval((zeta[static_cast<size_t>(i)] * dl).hi());
   }
-  cap.j2 = std::min({cap.j2, f2.hi(), cols.gram});
+  cap.j2 = std::min(cap.j2, f2.hi());
   const double ld = symmetricEigenvalueBounds(D).max_upper;
   if (ld >= 0.0 && std::isfinite(ld)) cap.kappa = std::min(cap.kappa, ld);
   return cap;
@@ -3858,8 +3859,8 @@ double upperCore(const BoundsProblem& p, QuantityKind k, const VariableLayout& L
         const std::vector<RelFrame<Interval>> steps = payloadStepsOver(p, L, box);
         const IMatrix J = payloadJacobian<Interval>(p, site, steps, pib);
         const PayloadReaches reaches = payloadReaches(p, site, pib);
-        double sJ = payloadJacobianNorm2Over(reaches, J);
-        if (reaches.ok) sJ = std::min(sJ, payloadColumns(p, site, steps, pib).gram);  // a chain of revolute joints
+        // the columns' bounds need a chain of revolute joints (reaches.ok); without, no Gram bound
+        const double sJ = payloadJacobianNorm2Over(reaches, J, reaches.ok ? payloadColumns(p, site, steps, pib) : PayloadColumns{});
         const int im = L.n + L.nv + p.uncertainty->payloadMass();
         const Interval mtop(box(im).hi());
         // m ||J||^2 = sigma_max(M_pi - M-bar) <= smax, M's own enclosure in local frames: on the
