@@ -5,6 +5,7 @@
 #include "cstab/errors.hpp"
 #include "cstab/model/model_problem.hpp"
 #include "cstab/numeric/affine.hpp"
+#include "cstab/numeric/linalg_bounds.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -1087,6 +1088,119 @@ TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and
     CHECK(j2_bent >= jexact * (1.0 - 1e-12));
     CHECK(j2_bent == Approx(jexact).epsilon(1e-12));
     CHECK(jexact < 0.96 * (d1 * d1 + 0.16));  // 0.748 against 0.786: the check above tells the two apart
+  }
+}
+
+TEST_CASE("the payload's cross form is alpha_dC's 2 a . Q[u, u] at points and holds it over wide boxes", "[bounds][soundness]") {
+  // payloadCrossForm: P = -2 m sum_j a_j T_j from the triple products of the payload's Jacobian
+  // columns and axes (payloadColumns), which the ball bound takes for the cross term 2 a . Q[u, u]
+  // of ||a + Q[u, u]||^2. Q[u, u] is computed here from alpha_dC's own vector (the difference
+  // bodies' bias forces): (v(u) + v(-u)) / 2 - v(0) is its part even in the speeds, which friction
+  // (odd) does not enter. a is any vector: the form is linear in it.
+  std::mt19937 rng(157);
+  std::normal_distribution<double> g01(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (const char* file : {"data/problems/panda.yaml", "data/problems/puma560.yaml"}) {
+    const Setup s(file);
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaDC);
+    REQUIRE(L.payload.body >= 0);
+    const VecX<Interval> D = domainBox(s.bp, QuantityKind::AlphaDC);
+    const int n = L.n, off = L.n + L.nv;
+    auto quadAt = [&](Eigen::VectorXd z, const Eigen::VectorXd& u) {  // Q[u, u] at z's theta and pi
+      z.segment(L.n, L.nv) = u;
+      const Eigen::VectorXd vp = testing::dcVectorAt(s.bp, z);
+      z.segment(L.n, L.nv) = -u;
+      const Eigen::VectorXd vm = testing::dcVectorAt(s.bp, z);
+      z.segment(L.n, L.nv).setZero();
+      return Eigen::VectorXd(0.5 * (vp + vm) - testing::dcVectorAt(s.bp, z));
+    };
+    auto exactP = [&](const Eigen::VectorXd& z, const Eigen::VectorXd& a) {  // by polarization
+      Eigen::MatrixXd P(n, n);
+      for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k) {
+          const Eigen::VectorXd ei = Eigen::VectorXd::Unit(n, i), ek = Eigen::VectorXd::Unit(n, k);
+          P(i, k) = 2.0 * a.dot(quadAt(z, ei + ek) - quadAt(z, ei - ek)) / 4.0;
+        }
+      return P;
+    };
+    auto randomZ = [&](const VecX<Interval>& box) {
+      Eigen::VectorXd z = Eigen::VectorXd::Zero(L.size());
+      for (int i = 0; i < L.size(); ++i)
+        if (i < L.n || i >= off) z(i) = box(i).lo() + (box(i).hi() - box(i).lo()) * u01(rng);
+      return z;
+    };
+    // at points: the form is the exact one
+    double worst = 0.0;
+    for (int t = 0; t < 30; ++t) {
+      Eigen::VectorXd z = randomZ(D);
+      if (L.drop_last) z(n - 1) = 0.0;  // held at 0 in the enclosures: C does not depend on it
+      VecX<Interval> box(L.size());
+      for (int i = 0; i < L.size(); ++i) box(i) = i < L.n || i >= off ? Interval(z(i)) : D(i);
+      Eigen::VectorXd a(n);
+      VecX<Interval> ai(n);
+      for (int j = 0; j < n; ++j) ai(j) = Interval(a(j) = 10.0 * g01(rng));
+      const IMatrix P = testing::payloadCrossForm(s.bp, box, ai);
+      REQUIRE(P.rows() == n);
+      const Eigen::MatrixXd E = exactP(z, a);
+      double scale = 0.0, diff = 0.0;
+      for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k) {
+          scale = std::max(scale, std::fabs(E(i, k)));
+          diff = std::max({diff, std::fabs(P(i, k).mid() - E(i, k)), P(i, k).width()});
+        }
+      INFO(file << " theta " << z.head(n).transpose() << ": cross form off by " << diff << " of " << scale);
+      CHECK(diff <= 1e-6 * std::max(scale, 1.0));  // the polarization's rounding; a form 1 % off fails it
+      worst = std::max(worst, diff / std::max(scale, 1.0));
+    }
+    INFO(file << ": largest relative difference at points " << worst);
+    CHECK(worst > 0.0);  // computed: the two are independent
+    // over boxes: every sampled u^T P u lies in the form's enclosure, and lambda_max's bound stays
+    // near the sampled lambda_max
+    for (double half : {0.05, 0.3}) {
+      double log_r = 0.0;
+      int boxes = 0;
+      for (const Eigen::VectorXd& q0 : sampleLimits(s.m, 12, 163)) {
+        VecX<Interval> box = D;
+        for (int i = 0; i < n; ++i) box(i) = Interval(std::max(D(i).lo(), q0(i) - half), std::min(D(i).hi(), q0(i) + half));
+        Eigen::VectorXd a(n);
+        VecX<Interval> ai(n);
+        for (int j = 0; j < n; ++j) ai(j) = Interval(a(j) = 10.0 * g01(rng));
+        const IMatrix P = testing::payloadCrossForm(s.bp, box, ai);
+        REQUIRE(P.rows() == n);
+        const double bound = symmetricEigenvalueBounds(P).max_upper;
+        REQUIRE(std::isfinite(bound));
+        double lmax = -1e300;
+        for (int t = 0; t < 10; ++t) {
+          Eigen::VectorXd z = randomZ(box);
+          if (L.drop_last) z(n - 1) = 0.0;
+          Eigen::VectorXd u(n);
+          for (int i = 0; i < n; ++i) u(i) = g01(rng);
+          u.normalize();
+          const double v = 2.0 * a.dot(quadAt(z, u));
+          Interval f(0.0);
+          for (int i = 0; i < n; ++i)
+            for (int k = 0; k < n; ++k) f += Interval(u(i)) * Interval(u(k)) * P(i, k);
+          INFO(file << ", half-width " << half << ", theta " << z.head(n).transpose() << ": 2 a . Q[u, u] " << v << " in ["
+                    << f.lo() << ", " << f.hi() << "]");
+          CHECK(v <= f.hi() + 1e-7 * (1.0 + std::fabs(v)));
+          CHECK(v >= f.lo() - 1e-7 * (1.0 + std::fabs(v)));
+          const double l = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(exactP(z, a)).eigenvalues()(n - 1);
+          CHECK(l <= bound + 1e-7 * (1.0 + std::fabs(l)));
+          lmax = std::max(lmax, l);
+        }
+        if (lmax > 0.0) {
+          log_r += std::log(bound / lmax);
+          ++boxes;
+        }
+      }
+      REQUIRE(boxes > 0);
+      const double r = std::exp(log_r / boxes);
+      INFO(file << ", half-width " << half << ": lambda_max's bound / sampled maximum, geometric mean " << r << " over " << boxes
+                << " boxes");
+      // measured (natural interval enclosures of the triples, random a): 3.68 and 8.03 on the Panda,
+      // 2.59 and 3.59 on the PUMA at half-widths 0.05 and 0.3
+      CHECK(r <= (half < 0.1 ? 4.5 : 10.0));
+    }
   }
 }
 

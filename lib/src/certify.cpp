@@ -860,12 +860,18 @@ double payloadAccelerationGain(const PayloadReaches& pr) {
 //   capped by d_i d_l. Where the columns are far from parallel this beats the Frobenius norm
 //   sum_l d_l^2 (the Panda's top boxes after 60 s: sampled ||J||^2 0.81, ||J||_F^2 1.20). +inf
 //   where no bound is formed.
+// - With `triples`: T[j](i, k) = J_j . (z_min(i, k) x J_max(i, k)), the point's Hessian
+//   d^2 p / dtheta_i dtheta_k = z_min x J_max (payloadCapOver) along J_j, so that a . J^T H[u, u] =
+//   u^T (sum_j a_j T[j]) u for any a. Each triple product z_i . (J_k x J_j) is taken in the frame of
+//   body min(i, j) (all three vectors are there after the turns of the joints up to max(i, j, k)),
+//   capped by ||z_i|| d_k d_j. Empty where an entry is not formed (a NaN bound).
 struct PayloadColumns {
   std::vector<double> d;
   double gram = kInf;
+  std::vector<IMatrix> T;
 };
 PayloadColumns payloadColumns(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
-                              const VecX<Interval>& pi) {
+                              const VecX<Interval>& pi, bool triples = false) {
   const RobotModel& m = p.robot();
   const int pm = p.uncertainty->payloadMass(), b = site.body;
   const Vec3<Interval> c(pi(pm + 1), pi(pm + 2), pi(pm + 3));
@@ -873,27 +879,48 @@ PayloadColumns payloadColumns(const BoundsProblem& p, const PayloadSite& site, c
   PayloadColumns out;
   out.d.resize(static_cast<size_t>(b + 1));
   std::vector<Vec3<Interval>> col(static_cast<size_t>(b + 1));  // J_l in the current body's frame
+  std::vector<Vec3<Interval>> axis(triples ? col.size() : 0);   // z_l in the current body's frame
+  std::vector<Interval> zn(axis.size());                         // ||z_l||
   IMatrix G(b + 1, b + 1);
-  bool gram = true;  // every entry of G enclosed
+  bool gram = true, triple = triples;  // every entry of G (of T) enclosed
+  if (triples) out.T.assign(static_cast<size_t>(b + 1), IMatrix(b + 1, b + 1));
+  auto capped = [](const Interval& v, double cap, bool& ok) {
+    const double lo = std::max(v.lo(), -cap), hi = std::min(v.hi(), cap);
+    if (lo <= hi) return Interval(lo, hi);
+    ok = false;  // NaN bounds
+    return Interval(0.0);
+  };
+  auto dot = [](const Vec3<Interval>& x, const Vec3<Interval>& y) { return x(0) * y(0) + x(1) * y(1) + x(2) * y(2); };
   for (int l = b; l >= 0; --l) {
     const size_t ul = static_cast<size_t>(l);
     col[ul] = detail::cross(detail::cast3<Interval>(m.joints[ul].axis), pl);  // o_l = 0 in body l's frame
     out.d[ul] = norm3(col[ul]).hi();
     for (int i = l; i <= b; ++i) {
       const size_t ui = static_cast<size_t>(i);
-      const double cap = (Interval(out.d[ul]) * Interval(out.d[ui])).hi();
-      const Interval g = col[ul](0) * col[ui](0) + col[ul](1) * col[ui](1) + col[ul](2) * col[ui](2);
-      const double lo = std::max(g.lo(), -cap), hi = std::min(g.hi(), cap);
-      if (lo <= hi)
-        G(l, i) = G(i, l) = Interval(lo, hi);
-      else
-        gram = false;  // NaN bounds: no Gram bound
+      G(l, i) = G(i, l) = capped(dot(col[ul], col[ui]), (Interval(out.d[ul]) * Interval(out.d[ui])).hi(), gram);
+    }
+    if (triples) {
+      axis[ul] = detail::cast3<Interval>(m.joints[ul].axis);
+      zn[ul] = norm3(axis[ul]);
+      // the triples whose least body index min(i, j) is l: i = l, or j = l and i > l
+      for (int i = l; i <= b; ++i)
+        for (int k = i; k <= b; ++k) {
+          const Vec3<Interval> zxk = detail::cross(axis[static_cast<size_t>(i)], col[static_cast<size_t>(k)]);
+          for (int j = l; j <= b; ++j) {
+            if (i != l && j != l) continue;
+            const double cap = (zn[static_cast<size_t>(i)] * Interval(out.d[static_cast<size_t>(k)]) * Interval(out.d[static_cast<size_t>(j)])).hi();
+            IMatrix& Tj = out.T[static_cast<size_t>(j)];
+            Tj(i, k) = Tj(k, i) = capped(dot(col[static_cast<size_t>(j)], zxk), cap, triple);
+          }
+        }
     }
     if (l == 0) break;
     const RelFrame<Interval>& st = step[ul];  // into body l - 1
     pl = st.p + detail::mul(st.R, pl);
     for (int i = l; i <= b; ++i) col[static_cast<size_t>(i)] = detail::mul(st.R, col[static_cast<size_t>(i)]);
+    for (size_t i = ul; i < axis.size(); ++i) axis[i] = detail::mul(st.R, axis[i]);
   }
+  if (!triple) out.T.clear();
   if (!gram) return out;
   IMatrix A(b + 1, b + 1);
   for (int i = 0; i <= b; ++i)
@@ -984,8 +1011,10 @@ double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J, cons
 //   D_il = ||z_min(i, l)|| d_max(i, l) >= 0, so lambda_max(D) = ||D|| grows with its entries. The
 //   box's own distances from the axes, where payloadAccelerationGain has the chain's reaches
 //   rho_l >= ||p - o_l|| at every configuration; the smaller is taken.
+// - T: payloadColumns' triples, for the ball bound's cross term (empty where not formed).
 struct PayloadCap {
   double j2 = kInf, kappa = kInf;
+  std::vector<IMatrix> T;
 };
 PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   PayloadCap cap;
@@ -995,7 +1024,8 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   if (!pr.ok) return cap;  // a prismatic joint
   cap.kappa = payloadAccelerationGain(pr);
   const std::vector<RelFrame<Interval>> step = payloadStepsOver(p, L, box);
-  const PayloadColumns cols = payloadColumns(p, L.payload, step, pi);
+  PayloadColumns cols = payloadColumns(p, L.payload, step, pi, true);
+  cap.T = std::move(cols.T);
   cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi), cols);
   const std::vector<double>& d = cols.d;
   const Eigen::Index k = static_cast<Eigen::Index>(d.size());
@@ -2654,13 +2684,15 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   // speeds over the box (payloadCapOver), m the vertex's largest mass. Formed once per box, where a
   // ball bound is first asked for; +inf without such a payload
   double jk = -1.0;  // ||J|| kappa, not yet formed
+  std::vector<IMatrix> crossT;  // the cap's triples (PayloadCap::T), formed with jk
   auto qcapOf = [&](int bv) {
     if (jk < 0.0) {
       jk = kInf;
       try {
-        const PayloadCap cap = payloadCapOver(p, L, box);
+        PayloadCap cap = payloadCapOver(p, L, box);
         if (std::isfinite(cap.j2) && std::isfinite(cap.kappa))
           jk = (sqrt_nonneg(Interval(std::max(cap.j2, 0.0))) * Interval(cap.kappa)).hi();
+        crossT = std::move(cap.T);
       } catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound: no cap
       }
     }
@@ -2739,6 +2771,22 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         // with ||a||^2 <= A.u on the box's part in W (Cauchy-Schwarz)
         if (std::isfinite(A.u) && A.u >= 0.0)
           cross = std::min(cross, (Interval(2.0) * sqrt_nonneg(Interval(A.u)) * qn).hi());
+        // and for a point-mass payload m, the only change to the bodies: Q[u, u] = -m J^T H[u, u]
+        // (H the point's Hessian; C-bar - C_pi is the bias of a point of mass -m), so theta_dot^T P
+        // theta_dot = -2 m (J a) . H[theta_dot, theta_dot] = theta_dot^T (-2 m sum_j a_j T_j) theta_dot
+        // (payloadColumns' triples), with a over the box. It keeps the directions of J a and H
+        // together, where Cauchy-Schwarz takes the product of their norms
+        if (!crossT.empty()) {
+          const Interval m2 = Interval(-2.0) * pif(p.uncertainty->payloadMass());
+          IMatrix Ps = IMatrix::Constant(n, n, Interval(0.0));
+          const Eigen::Index k = static_cast<Eigen::Index>(crossT.size());
+          for (Eigen::Index j = 0; j < k; ++j) {
+            const Interval w = m2 * A.v(j);
+            for (Eigen::Index a = 0; a < k; ++a)
+              for (Eigen::Index b = 0; b < k; ++b) Ps(a, b) += w * crossT[static_cast<size_t>(j)](a, b);
+          }
+          cross = std::min(cross, symmetricEigenvalueBounds(Ps).max_upper);
+        }
         const double t = (Interval(A.u) + Interval(2.0) * Ri * sqrt_nonneg(lin) + R2 * Interval(std::max(0.0, cross)) + quartic).hi();
         if (std::isnan(t)) return kInf;  // no bound from this branch
         if (t > worst) {
@@ -4518,6 +4566,23 @@ double testing::payloadChordBound(const BoundsProblem& p, const VecX<Interval>& 
 std::pair<double, double> testing::payloadCapOver(const BoundsProblem& p, const VecX<Interval>& box) {
   const PayloadCap cap = cstab::payloadCapOver(p, layoutOf(p, QuantityKind::AlphaDC), box);
   return {cap.j2, cap.kappa};
+}
+IMatrix testing::payloadCrossForm(const BoundsProblem& p, const VecX<Interval>& box, const VecX<Interval>& a) {
+  const VariableLayout L = layoutOf(p, QuantityKind::AlphaDC);
+  const int n = L.n;
+  IMatrix P = IMatrix::Constant(n, n, Interval(0.0));
+  if (box.size() != L.size() || a.size() != n) return P;
+  const PayloadCap cap = cstab::payloadCapOver(p, L, box);
+  if (cap.T.empty()) return IMatrix(0, 0);
+  const Interval m2 = Interval(-2.0) * box(L.n + L.nv + p.uncertainty->payloadMass());  // as ballBound forms it
+  for (size_t j = 0; j < cap.T.size(); ++j)
+    for (Eigen::Index r = 0; r < cap.T[j].rows(); ++r)
+      for (Eigen::Index c = 0; c < cap.T[j].cols(); ++c) P(r, c) += m2 * a(static_cast<Eigen::Index>(j)) * cap.T[j](r, c);
+  return P;
+}
+Eigen::VectorXd testing::dcVectorAt(const BoundsProblem& p, const Eigen::VectorXd& z) {
+  const VariableLayout L = layoutOf(p, QuantityKind::AlphaDC);
+  return normVector<double>(p, QuantityKind::AlphaDC, L, z);
 }
 double testing::payloadAccelerationGain(const BoundsProblem& p) {
   if (!p.uncertain()) return kInf;

@@ -89,6 +89,13 @@ double payloadAccelerationGain(const BoundsProblem& p);
 // alpha_dC's cap over a box of its layout (payloadCapOver): {j2, kappa} with ||J||^2 <= j2 and
 // ||a|| <= kappa ||theta_dot||^2 at every point of the box; +inf where none is formed.
 std::pair<double, double> payloadCapOver(const BoundsProblem& p, const VecX<Interval>& box);
+// alpha_dC's cross term for a point-mass payload over such a box, for a vector a given over it:
+// the matrix P = -2 m sum_j a_j T_j (payloadColumns' triples, m the box's payload mass) with
+// 2 a . Q[u, u] = u^T P u, Q C-bar - C_pi's quadratic part; 0 x 0 where it is not formed.
+IMatrix payloadCrossForm(const BoundsProblem& p, const VecX<Interval>& box, const VecX<Interval>& a);
+// alpha_dC's vector C-bar(theta, theta_dot) - C_pi(theta, theta_dot) plus friction at z (its
+// layout), in floating point: quantityAt is its norm.
+Eigen::VectorXd dcVectorAt(const BoundsProblem& p, const Eigen::VectorXd& z);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
