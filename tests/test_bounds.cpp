@@ -953,7 +953,8 @@ TEST_CASE("the payload's acceleration gain bounds its point's velocity-product a
   const double ratio = dcWideBoxesHold("data/problems/panda.yaml", 0.3, 6, 137, &checked);
   INFO("Panda, half-width 0.3: upper / sampled maximum, geometric mean " << ratio);
   CHECK(checked > 1000);
-  CHECK(ratio <= 2.0);  // 1.81 with J's Gram matrix in the cap; 1.84 since theta_7 is dropped and the cap uses the box
+  CHECK(ratio <= 1.7);  // 1.52 with the payload's structure in the cross term and ||a|| (2026-12-25, eleventh
+                        // session), 1.73 with the cross term's alone; 1.81 with J's Gram matrix in the cap; 1.84 since theta_7 is dropped and the cap uses the box
                         // (2026-12-25); 2.05 with the configuration-free cap, 3.76 without
 }
 

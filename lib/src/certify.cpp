@@ -2685,6 +2685,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   // ball bound is first asked for; +inf without such a payload
   double jk = -1.0;  // ||J|| kappa, not yet formed
   std::vector<IMatrix> crossT;  // the cap's triples (PayloadCap::T), formed with jk
+  double capJ2 = kInf;          // and its ||J||^2
   auto qcapOf = [&](int bv) {
     if (jk < 0.0) {
       jk = kInf;
@@ -2693,6 +2694,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         if (std::isfinite(cap.j2) && std::isfinite(cap.kappa))
           jk = (sqrt_nonneg(Interval(std::max(cap.j2, 0.0))) * Interval(cap.kappa)).hi();
         crossT = std::move(cap.T);
+        if (cap.j2 >= 0.0) capJ2 = cap.j2;
       } catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound: no cap
       }
     }
@@ -2755,6 +2757,17 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
           ac(j) = E.g(j) - cs(j);
         }
         const SqBound A = sqNormBound(ac, ad, offs);
+        // ||a||^2 <= Au: the mean-value bound, or for a point-mass payload m, the only change to the
+        // bodies, (m ||J|| ||g|| + ||Coulomb||)^2 (gravity's part is m J^T g in the payload body's frame)
+        double Au = A.u;
+        if (!crossT.empty() && std::isfinite(capJ2)) {
+          Interval c2(0.0);
+          for (int j = 0; j < n; ++j) c2 += sqr(Interval(cs(j).mag()));
+          const Interval gn = norm3(detail::cast3<Interval>(p.robot().gravity));
+          const Interval mg = Interval(pif(p.uncertainty->payloadMass()).mag()) * sqrt_nonneg(Interval(capJ2)) * gn;
+          const double ag = sqr(mg + sqrt_nonneg(c2)).hi();
+          if (ag < Au) Au = ag;
+        }
         // P = 2 sum_j a_j Q_j over the box, at the centre, and dP/dz_s = 2 sum_j (da_j/dz_s Q_j + a_j dQ_j/dz_s)
         Interval lin(0.0);
         IMatrix P = IMatrix::Constant(n, n, Interval(0.0)), Pc = P;
@@ -2769,8 +2782,8 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         double cross = std::min(symmetricEigenvalueBounds(P).max_upper, lambdaMaxSecondOrder(Pc, dP, T));
         // theta_dot^T P theta_dot = 2 a . Q[theta_dot, theta_dot] <= 2 ||a|| qn ||theta_dot||^2,
         // with ||a||^2 <= A.u on the box's part in W (Cauchy-Schwarz)
-        if (std::isfinite(A.u) && A.u >= 0.0)
-          cross = std::min(cross, (Interval(2.0) * sqrt_nonneg(Interval(A.u)) * qn).hi());
+        if (std::isfinite(Au) && Au >= 0.0)
+          cross = std::min(cross, (Interval(2.0) * sqrt_nonneg(Interval(Au)) * qn).hi());
         // and for a point-mass payload m, the only change to the bodies: Q[u, u] = -m J^T H[u, u]
         // (H the point's Hessian; C-bar - C_pi is the bias of a point of mass -m), so theta_dot^T P
         // theta_dot = -2 m (J a) . H[theta_dot, theta_dot] = theta_dot^T (-2 m sum_j a_j T_j) theta_dot
@@ -2787,7 +2800,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
           }
           cross = std::min(cross, symmetricEigenvalueBounds(Ps).max_upper);
         }
-        const double t = (Interval(A.u) + Interval(2.0) * Ri * sqrt_nonneg(lin) + R2 * Interval(std::max(0.0, cross)) + quartic).hi();
+        const double t = (Interval(Au) + Interval(2.0) * Ri * sqrt_nonneg(lin) + R2 * Interval(std::max(0.0, cross)) + quartic).hi();
         if (std::isnan(t)) return kInf;  // no bound from this branch
         if (t > worst) {
           worst = t;
