@@ -2798,7 +2798,11 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
             for (Eigen::Index a = 0; a < k; ++a)
               for (Eigen::Index b = 0; b < k; ++b) Ps(a, b) += w * crossT[static_cast<size_t>(j)](a, b);
           }
-          cross = std::min(cross, symmetricEigenvalueBounds(Ps).max_upper);
+          try {
+            const double b = symmetricEigenvalueBounds(Ps).max_upper;
+            if (b < cross) cross = b;  // not NaN
+          } catch (const std::domain_error&) {  // no eigenvalue bound: the others stand
+          }
         }
         const double t = (Interval(Au) + Interval(2.0) * Ri * sqrt_nonneg(lin) + R2 * Interval(std::max(0.0, cross)) + quartic).hi();
         if (std::isnan(t)) return kInf;  // no bound from this branch
