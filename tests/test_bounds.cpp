@@ -953,8 +953,8 @@ TEST_CASE("the payload's acceleration gain bounds its point's velocity-product a
   const double ratio = dcWideBoxesHold("data/problems/panda.yaml", 0.3, 6, 137, &checked);
   INFO("Panda, half-width 0.3: upper / sampled maximum, geometric mean " << ratio);
   CHECK(checked > 1000);
-  CHECK(ratio <= 1.7);  // 1.52 with the payload's structure in the cross term and ||a|| (2026-12-25, eleventh
-                        // session), 1.73 with the cross term's alone; 1.81 with J's Gram matrix in the cap; 1.84 since theta_7 is dropped and the cap uses the box
+  CHECK(ratio <= 1.65);  // 1.47 with the payload's structure in the cross term and in a (2026-12-25, eleventh
+                         // session), 1.73 with the cross term's alone; 1.81 with J's Gram matrix in the cap; 1.84 since theta_7 is dropped and the cap uses the box
                         // (2026-12-25); 2.05 with the configuration-free cap, 3.76 without
 }
 
@@ -1092,7 +1092,8 @@ TEST_CASE("the payload's cap over a box bounds ||J|| and ||a|| at its points and
   }
 }
 
-TEST_CASE("the payload's cross form is alpha_dC's 2 a . Q[u, u] at points and holds it over wide boxes", "[bounds][soundness]") {
+TEST_CASE("the payload's cross form and gravity torques are alpha_dC's at points and hold them over wide boxes",
+          "[bounds][soundness]") {
   // payloadCrossForm: P = -2 m sum_j a_j T_j from the triple products of the payload's Jacobian
   // columns and axes (payloadColumns), which the ball bound takes for the cross term 2 a . Q[u, u]
   // of ||a + Q[u, u]||^2. Q[u, u] is computed here from alpha_dC's own vector (the difference
@@ -1152,6 +1153,17 @@ TEST_CASE("the payload's cross form is alpha_dC's 2 a . Q[u, u] at points and ho
       INFO(file << " theta " << z.head(n).transpose() << ": cross form off by " << diff << " of " << scale);
       CHECK(diff <= 1e-6 * std::max(scale, 1.0));  // the polarization's rounding; a form 1 % off fails it
       worst = std::max(worst, diff / std::max(scale, 1.0));
+      // and gravity's part, v at rest (friction is 0 there), is payloadGravityOver's m J^T g
+      const VecX<Interval> g = testing::payloadGravityOver(s.bp, box);
+      REQUIRE(g.size() == n);
+      z.segment(L.n, L.nv).setZero();
+      const Eigen::VectorXd v0 = testing::dcVectorAt(s.bp, z);
+      for (int j = 0; j < n; ++j) {
+        INFO(file << " theta " << z.head(n).transpose() << ", joint " << j << ": gravity " << v0(j) << " against ["
+                  << g(j).lo() << ", " << g(j).hi() << "]");
+        CHECK(std::fabs(g(j).mid() - v0(j)) <= 1e-9 * (1.0 + v0.norm()));
+        CHECK(g(j).width() <= 1e-9 * (1.0 + v0.norm()));
+      }
     }
     INFO(file << ": largest relative difference at points " << worst);
     CHECK(worst > 0.0);  // computed: the two are independent
@@ -1178,6 +1190,16 @@ TEST_CASE("the payload's cross form is alpha_dC's 2 a . Q[u, u] at points and ho
           for (int i = 0; i < n; ++i) u(i) = g01(rng);
           u.normalize();
           const double v = 2.0 * a.dot(quadAt(z, u));
+          z.segment(L.n, L.nv).setZero();
+          const Eigen::VectorXd v0 = testing::dcVectorAt(s.bp, z);
+          const VecX<Interval> g = testing::payloadGravityOver(s.bp, box);
+          REQUIRE(g.size() == n);
+          for (int j = 0; j < n; ++j) {
+            INFO(file << ", half-width " << half << ", theta " << z.head(n).transpose() << ", joint " << j << ": gravity " << v0(j)
+                      << " against [" << g(j).lo() << ", " << g(j).hi() << "]");
+            CHECK(v0(j) <= g(j).hi() + 1e-9 * (1.0 + std::fabs(v0(j))));
+            CHECK(v0(j) >= g(j).lo() - 1e-9 * (1.0 + std::fabs(v0(j))));
+          }
           Interval f(0.0);
           for (int i = 0; i < n; ++i)
             for (int k = 0; k < n; ++k) f += Interval(u(i)) * Interval(u(k)) * P(i, k);

@@ -865,10 +865,15 @@ double payloadAccelerationGain(const PayloadReaches& pr) {
 //   u^T (sum_j a_j T[j]) u for any a. Each triple product z_i . (J_k x J_j) is taken in the frame of
 //   body min(i, j) (all three vectors are there after the turns of the joints up to max(i, j, k)),
 //   capped by ||z_i|| d_k d_j. Empty where an entry is not formed (a NaN bound).
+// - With `triples` also gJ(j) = J_j . g (g the chain's gravity, in its base frame: the columns
+//   turned into it by the first joint's step, which `step` must then hold), capped by d_j ||g||: a point of mass m adds
+//   -m J^T g to C's gravity torques (the bias forces accelerate the base against gravity).
+//   Empty where an entry is not formed.
 struct PayloadColumns {
   std::vector<double> d;
   double gram = kInf;
   std::vector<IMatrix> T;
+  VecX<Interval> gJ;
 };
 PayloadColumns payloadColumns(const BoundsProblem& p, const PayloadSite& site, const std::vector<RelFrame<Interval>>& step,
                               const VecX<Interval>& pi, bool triples = false) {
@@ -921,6 +926,15 @@ PayloadColumns payloadColumns(const BoundsProblem& p, const PayloadSite& site, c
     for (size_t i = ul; i < axis.size(); ++i) axis[i] = detail::mul(st.R, axis[i]);
   }
   if (!triple) out.T.clear();
+  if (triples && !step.empty()) {  // the columns are in body 0's frame: into the base's
+    const Vec3<Interval> g = detail::cast3<Interval>(m.gravity);
+    const double gn = norm3(g).hi();
+    bool ok = true;
+    out.gJ.resize(b + 1);
+    for (int j = 0; j <= b; ++j)
+      out.gJ(j) = capped(dot(detail::mul(step[0].R, col[static_cast<size_t>(j)]), g), (Interval(out.d[static_cast<size_t>(j)]) * Interval(gn)).hi(), ok);
+    if (!ok) out.gJ.resize(0);
+  }
   if (!gram) return out;
   IMatrix A(b + 1, b + 1);
   for (int i = 0; i <= b; ++i)
@@ -984,11 +998,13 @@ template <class S> void zeroInvariantAngles(const VariableLayout& L, VecX<S>& q)
   if (L.drop_first) q(0) = S(0.0);
   if (L.drop_last) q(L.n - 1) = S(0.0);
 }
-// The joint steps over a box's angles (those the quantity does not depend on at 0)
-std::vector<RelFrame<Interval>> payloadStepsOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+// The joint steps over a box's angles (those the quantity does not depend on at 0), from joint
+// `first` on (jointSteps)
+std::vector<RelFrame<Interval>> payloadStepsOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box,
+                                                 int first = 1) {
   VecX<Interval> q = box.head(L.n);
   zeroInvariantAngles(L, q);
-  return jointSteps(p.robot(), q, 1);
+  return jointSteps(p.robot(), q, first);
 }
 // J's interval enclosure over a box of alpha_M1's layout
 IMatrix payloadJacobianOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
@@ -1015,6 +1031,7 @@ double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J, cons
 struct PayloadCap {
   double j2 = kInf, kappa = kInf;
   std::vector<IMatrix> T;
+  VecX<Interval> gJ;  // payloadColumns' J^T g (empty where not formed)
 };
 PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   PayloadCap cap;
@@ -1023,9 +1040,10 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   const PayloadReaches pr = payloadReaches(p, L.payload, pi);
   if (!pr.ok) return cap;  // a prismatic joint
   cap.kappa = payloadAccelerationGain(pr);
-  const std::vector<RelFrame<Interval>> step = payloadStepsOver(p, L, box);
+  const std::vector<RelFrame<Interval>> step = payloadStepsOver(p, L, box, 0);  // with the base's step, for gJ
   PayloadColumns cols = payloadColumns(p, L.payload, step, pi, true);
   cap.T = std::move(cols.T);
+  cap.gJ = std::move(cols.gJ);
   cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi), cols);
   const std::vector<double>& d = cols.d;
   const Eigen::Index k = static_cast<Eigen::Index>(d.size());
@@ -2686,6 +2704,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   double jk = -1.0;  // ||J|| kappa, not yet formed
   std::vector<IMatrix> crossT;  // the cap's triples (PayloadCap::T), formed with jk
   double capJ2 = kInf;          // and its ||J||^2
+  VecX<Interval> capGJ;         // and J^T g (PayloadCap::gJ)
   auto qcapOf = [&](int bv) {
     if (jk < 0.0) {
       jk = kInf;
@@ -2694,6 +2713,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         if (std::isfinite(cap.j2) && std::isfinite(cap.kappa))
           jk = (sqrt_nonneg(Interval(std::max(cap.j2, 0.0))) * Interval(cap.kappa)).hi();
         crossT = std::move(cap.T);
+        capGJ = std::move(cap.gJ);
         if (cap.j2 >= 0.0) capJ2 = cap.j2;
       } catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound: no cap
       }
@@ -2756,10 +2776,20 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
           ad(j) = x;
           ac(j) = E.g(j) - cs(j);
         }
-        const SqBound A = sqNormBound(ac, ad, offs);
+        SqBound A = sqNormBound(ac, ad, offs);
         // ||a||^2 <= Au: the mean-value bound, or for a point-mass payload m, the only change to the
-        // bodies, (m ||J|| ||g|| + ||Coulomb||)^2 (gravity's part is m J^T g in the payload body's frame)
+        // bodies, (m ||J|| ||g|| + ||Coulomb||)^2 (gravity's part is m J^T g in the payload body's frame),
+        // or sum_j a_j^2 with a_j's enclosure met with m (J^T g)_j - Coulomb_j (payloadColumns)
         double Au = A.u;
+        if (!crossT.empty() && capGJ.size() == n) {
+          const Interval mass = pif(p.uncertainty->payloadMass());
+          Interval s2(0.0);
+          for (int j = 0; j < n; ++j) {
+            A.v(j) = meet(A.v(j), mass * capGJ(j) - cs(j));
+            s2 += sqr(Interval(A.v(j).mag()));
+          }
+          if (s2.hi() < Au) Au = s2.hi();  // not NaN
+        }
         if (!crossT.empty() && std::isfinite(capJ2)) {
           Interval c2(0.0);
           for (int j = 0; j < n; ++j) c2 += sqr(Interval(cs(j).mag()));
@@ -4596,6 +4626,13 @@ IMatrix testing::payloadCrossForm(const BoundsProblem& p, const VecX<Interval>& 
     for (Eigen::Index r = 0; r < cap.T[j].rows(); ++r)
       for (Eigen::Index c = 0; c < cap.T[j].cols(); ++c) P(r, c) += m2 * a(static_cast<Eigen::Index>(j)) * cap.T[j](r, c);
   return P;
+}
+VecX<Interval> testing::payloadGravityOver(const BoundsProblem& p, const VecX<Interval>& box) {
+  const VariableLayout L = layoutOf(p, QuantityKind::AlphaDC);
+  if (box.size() != L.size() || L.payload.body < 0) return VecX<Interval>(0);
+  const PayloadCap cap = cstab::payloadCapOver(p, L, box);
+  if (cap.gJ.size() != L.n) return VecX<Interval>(0);
+  return VecX<Interval>(box(L.n + L.nv + p.uncertainty->payloadMass()) * cap.gJ.array());  // as ballBound forms it
 }
 Eigen::VectorXd testing::dcVectorAt(const BoundsProblem& p, const Eigen::VectorXd& z) {
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaDC);

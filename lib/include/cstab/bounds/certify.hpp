@@ -93,6 +93,9 @@ std::pair<double, double> payloadCapOver(const BoundsProblem& p, const VecX<Inte
 // the matrix P = -2 m sum_j a_j T_j (payloadColumns' triples, m the box's payload mass) with
 // 2 a . Q[u, u] = u^T P u, Q C-bar - C_pi's quadratic part; 0 x 0 where it is not formed.
 IMatrix payloadCrossForm(const BoundsProblem& p, const VecX<Interval>& box, const VecX<Interval>& a);
+// alpha_dC's gravity torques for a point-mass payload over such a box: m J^T g (payloadColumns'
+// gJ, m the box's payload mass); empty where not formed.
+VecX<Interval> payloadGravityOver(const BoundsProblem& p, const VecX<Interval>& box);
 // alpha_dC's vector C-bar(theta, theta_dot) - C_pi(theta, theta_dot) plus friction at z (its
 // layout), in floating point: quantityAt is its norm.
 Eigen::VectorXd dcVectorAt(const BoundsProblem& p, const Eigen::VectorXd& z);
