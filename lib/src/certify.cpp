@@ -1031,7 +1031,7 @@ double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J, cons
 struct PayloadCap {
   double j2 = kInf, kappa = kInf;
   std::vector<IMatrix> T;
-  VecX<Interval> gJ;  // payloadColumns' J^T g (empty where not formed)
+  VecX<Interval> gJ;  // payloadColumns' J^T g, one entry per joint (empty where not formed)
 };
 PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   PayloadCap cap;
@@ -1043,7 +1043,10 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   const std::vector<RelFrame<Interval>> step = payloadStepsOver(p, L, box, 0);  // with the base's step, for gJ
   PayloadColumns cols = payloadColumns(p, L.payload, step, pi, true);
   cap.T = std::move(cols.T);
-  cap.gJ = std::move(cols.gJ);
+  if (cols.gJ.size() > 0) {  // the joints after the payload's body do not move it: 0 there
+    cap.gJ = VecX<Interval>::Constant(L.n, Interval(0.0));
+    cap.gJ.head(cols.gJ.size()) = cols.gJ;
+  }
   cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi), cols);
   const std::vector<double>& d = cols.d;
   const Eigen::Index k = static_cast<Eigen::Index>(d.size());
@@ -4617,10 +4620,10 @@ std::pair<double, double> testing::payloadCapOver(const BoundsProblem& p, const 
 IMatrix testing::payloadCrossForm(const BoundsProblem& p, const VecX<Interval>& box, const VecX<Interval>& a) {
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaDC);
   const int n = L.n;
-  IMatrix P = IMatrix::Constant(n, n, Interval(0.0));
-  if (box.size() != L.size() || a.size() != n) return P;
+  if (box.size() != L.size() || a.size() != n) return IMatrix(0, 0);
   const PayloadCap cap = cstab::payloadCapOver(p, L, box);
   if (cap.T.empty()) return IMatrix(0, 0);
+  IMatrix P = IMatrix::Constant(n, n, Interval(0.0));
   const Interval m2 = Interval(-2.0) * box(L.n + L.nv + p.uncertainty->payloadMass());  // as ballBound forms it
   for (size_t j = 0; j < cap.T.size(); ++j)
     for (Eigen::Index r = 0; r < cap.T[j].rows(); ++r)
