@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <type_traits>
 #include <atomic>
+#include <optional>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -2702,25 +2703,31 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   // by a few per cent near its worst case, and this part doubled the bound). `split` gets the
   // angle to bisect for this bound.
   // For a point-mass payload, the only change to the bodies: ||Q[u, u]|| <= m ||J|| kappa for unit
-  // speeds over the box (payloadCapOver), m the vertex's largest mass. Formed once per box, where a
-  // ball bound is first asked for; +inf without such a payload
-  double jk = -1.0;  // ||J|| kappa, not yet formed
-  std::vector<IMatrix> crossT;  // the cap's triples (PayloadCap::T), formed with jk
-  double capJ2 = kInf;          // and its ||J||^2
-  VecX<Interval> capGJ;         // and J^T g (PayloadCap::gJ)
-  auto qcapOf = [&](int bv) {
-    if (jk < 0.0) {
-      jk = kInf;
+  // speeds over the box (payloadCapOver), m the vertex's largest mass; +inf without such a payload.
+  // The cap (PayloadCap: also the triples and J^T g that the ball bound takes), with jk = ||J||
+  // kappa, is formed once per box, where a ball bound is first asked for; it stays empty where
+  // payloadCapOver forms nothing
+  struct BoxPayload {
+    PayloadCap cap;
+    double jk = kInf;
+  };
+  std::optional<BoxPayload> payload;
+  auto payloadOf = [&]() -> const BoxPayload& {
+    if (!payload) {
+      payload.emplace();
       try {
-        PayloadCap cap = payloadCapOver(p, L, box);
+        payload->cap = payloadCapOver(p, L, box);
+        const PayloadCap& cap = payload->cap;
         if (std::isfinite(cap.j2) && std::isfinite(cap.kappa))
-          jk = (sqrt_nonneg(Interval(std::max(cap.j2, 0.0))) * Interval(cap.kappa)).hi();
-        crossT = std::move(cap.T);
-        capGJ = std::move(cap.gJ);
-        if (cap.j2 >= 0.0) capJ2 = cap.j2;
+          payload->jk = (sqrt_nonneg(Interval(std::max(cap.j2, 0.0))) * Interval(cap.kappa)).hi();
       } catch (const std::domain_error&) {  // InconclusiveBound, or an interval operation without a bound: no cap
+        payload->cap = PayloadCap{};
       }
     }
+    return *payload;
+  };
+  auto qcapOf = [&](int bv) {
+    const double jk = payloadOf().jk;
     if (!std::isfinite(jk)) return kInf;
     return (Interval(bodyPi[static_cast<size_t>(bv)](p.uncertainty->payloadMass()).mag()) * Interval(jk)).hi();
   };
@@ -2784,20 +2791,22 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         // bodies, (m ||J|| ||g|| + ||Coulomb||)^2 (gravity's part is m J^T g in the payload body's frame),
         // or sum_j a_j^2 with a_j's enclosure met with m (J^T g)_j - Coulomb_j (payloadColumns)
         double Au = A.u;
-        if (!crossT.empty() && capGJ.size() == n) {
+        const PayloadCap& pc = payloadOf().cap;
+        const std::vector<IMatrix>& crossT = pc.T;
+        if (!crossT.empty() && pc.gJ.size() == n) {
           const Interval mass = pif(p.uncertainty->payloadMass());
           Interval s2(0.0);
           for (int j = 0; j < n; ++j) {
-            A.v(j) = meet(A.v(j), mass * capGJ(j) - cs(j));
+            A.v(j) = meet(A.v(j), mass * pc.gJ(j) - cs(j));
             s2 += sqr(Interval(A.v(j).mag()));
           }
           if (s2.hi() < Au) Au = s2.hi();  // not NaN
         }
-        if (!crossT.empty() && std::isfinite(capJ2)) {
+        if (!crossT.empty() && std::isfinite(pc.j2) && pc.j2 >= 0.0) {
           Interval c2(0.0);
           for (int j = 0; j < n; ++j) c2 += sqr(Interval(cs(j).mag()));
           const Interval gn = norm3(detail::cast3<Interval>(p.robot().gravity));
-          const Interval mg = Interval(pif(p.uncertainty->payloadMass()).mag()) * sqrt_nonneg(Interval(capJ2)) * gn;
+          const Interval mg = Interval(pif(p.uncertainty->payloadMass()).mag()) * sqrt_nonneg(Interval(pc.j2)) * gn;
           const double ag = sqr(mg + sqrt_nonneg(c2)).hi();
           if (ag < Au) Au = ag;
         }
