@@ -2776,10 +2776,14 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       double worst = -kInf;
       for (const Eigen::VectorXd& sigma : coulombBranches(p, S0, true)) {
         const VecX<Interval> cs = p.uncertainty->frictionTorque<Interval>(pif, VecX<Interval>::Constant(n, Interval(0.0)), &sigma);
+        const PayloadCap& pc = payloadOf().cap;
+        const std::vector<IMatrix>& crossT = pc.T;
+        const bool gmeet = !crossT.empty() && pc.gJ.size() == n;
+        const Interval mass = pif(p.uncertainty->payloadMass());
         VecX<IDual> ad(n);
         VecX<Interval> ac(n);
         for (int j = 0; j < n; ++j) {
-          IDual x(E.gbox(j) - cs(j));
+          IDual x(gmeet ? meet(E.gbox(j) - cs(j), mass * pc.gJ(j) - cs(j)) : E.gbox(j) - cs(j));
           x.n = cnt;
           for (int q = 0; q < cnt; ++q) x.d[q] = Interval(0.0);
           for (int s = 0; s < ns; ++s) x.d[n + s] = E.dg[s](j);
@@ -2791,10 +2795,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         // bodies, (m ||J|| ||g|| + ||Coulomb||)^2 (gravity's part is m J^T g in the payload body's frame),
         // or sum_j a_j^2 with a_j's enclosure met with m (J^T g)_j - Coulomb_j (payloadColumns)
         double Au = A.u;
-        const PayloadCap& pc = payloadOf().cap;
-        const std::vector<IMatrix>& crossT = pc.T;
-        if (!crossT.empty() && pc.gJ.size() == n) {
-          const Interval mass = pif(p.uncertainty->payloadMass());
+        if (gmeet) {
           Interval s2(0.0);
           for (int j = 0; j < n; ++j) {
             A.v(j) = meet(A.v(j), mass * pc.gJ(j) - cs(j));
