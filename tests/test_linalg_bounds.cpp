@@ -157,3 +157,120 @@ TEST_CASE("a 3 x 3 inertia is proved semidefinite by all its principal minors, n
   CHECK(definite > 900);
   CHECK(indefinite > 900);
 }
+
+namespace {
+// b . w + w^T P w at w in long double (the attained value of a feasible w: a lower end of the
+// trust-region value)
+long double trValueAt(const Eigen::MatrixXd& P, const Eigen::VectorXd& b, const Eigen::VectorXd& w) {
+  long double v = 0.0L;
+  for (Eigen::Index i = 0; i < b.size(); ++i) {
+    v += static_cast<long double>(b(i)) * w(i);
+    for (Eigen::Index j = 0; j < b.size(); ++j) v += static_cast<long double>(w(i)) * P(i, j) * w(j);
+  }
+  return v;
+}
+// The trust-region maximiser from its secular equation ||(mu I - P)^-1 b / 2|| = 1 (bisection in
+// mu over P's floating-point eigendecomposition), scaled into the unit ball; the interior
+// maximiser -P^-1 b / 2 where P < 0 and it lies inside. Independent of trustRegionUpper's
+// certified dual: this is the primal side.
+Eigen::VectorXd trMaximiser(const Eigen::MatrixXd& P, const Eigen::VectorXd& b) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P);
+  const Eigen::VectorXd l = es.eigenvalues(), y = es.eigenvectors().transpose() * b;
+  const Eigen::Index n = b.size();
+  auto wOf = [&](long double mu) {
+    Eigen::VectorXd c(n);
+    for (Eigen::Index i = 0; i < n; ++i) c(i) = static_cast<double>(y(i) / (2.0L * (mu - l(i))));
+    return Eigen::VectorXd(es.eigenvectors() * c);
+  };
+  Eigen::VectorXd w;
+  if (l(n - 1) < 0.0 && wOf(0.0L).norm() <= 1.0) {
+    w = wOf(0.0L);
+  } else {
+    long double lo = std::max(0.0, l(n - 1)), hi = lo + b.norm() / 2.0 + 1.0;
+    for (int it = 0; it < 200; ++it) {
+      const long double mid = (lo + hi) / 2.0L;
+      (wOf(mid).norm() > 1.0 ? lo : hi) = mid;
+    }
+    w = wOf(hi);
+  }
+  if (w.norm() > 1.0) w /= w.norm();
+  return w;
+}
+}  // namespace
+
+TEST_CASE("the trust-region bound holds the value of random point problems, within 1e-9 of it", "[linalg]") {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N(0.0, 1.0);
+  double worst_excess = 0.0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + trial % 8;
+    Eigen::MatrixXd P(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) P(i, j) = N(rng);
+    P = (P + P.transpose()).eval();
+    if (trial % 3 == 1) P -= (P.norm() + 1.0) * Eigen::MatrixXd::Identity(n, n);  // negative definite
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b(i) = N(rng) * (trial % 5 == 0 ? 0.01 : trial % 5 == 1 ? 100.0 : 1.0);
+    const double u = trustRegionUpper(toInterval(P), toInterval(b));
+    const long double v = trValueAt(P, b, trMaximiser(P, b));
+    const double scale = 1.0 + std::fabs(static_cast<double>(v));
+    REQUIRE(u >= static_cast<double>(v) - 1e-13 * scale);  // the attained value is below it
+    worst_excess = std::max(worst_excess, (u - static_cast<double>(v)) / scale);
+  }
+  CHECK(worst_excess < 1e-9);
+}
+
+TEST_CASE("the trust-region bound keeps b and P's directions apart: a closed form", "[linalg]") {
+  // sup over the unit disc of 2 w_2 + w_1^2 (P = diag(1, 0), b = (0, 2)) is 2, at w = (0, 1);
+  // max(0, lambda_max) + ||b|| is 3
+  IMatrix P = toInterval(Eigen::MatrixXd::Zero(2, 2));
+  P(0, 0) = Interval(1.0);
+  IVector b(2);
+  b << Interval(0.0), Interval(2.0);
+  const double u = trustRegionUpper(P, b);
+  CHECK(u >= 2.0);
+  CHECK(u < 2.0 + 1e-9);
+  // b = 0: lambda_max's upper end, or 0 where P < 0
+  b << Interval(0.0), Interval(0.0);
+  CHECK(trustRegionUpper(P, b) >= 1.0);
+  CHECK(trustRegionUpper(P, b) < 1.0 + 1e-9);
+  IMatrix Pn = toInterval(-Eigen::MatrixXd::Identity(2, 2));
+  CHECK(trustRegionUpper(Pn, b) >= 0.0);
+  CHECK(trustRegionUpper(Pn, b) < 1e-9);
+}
+
+TEST_CASE("the trust-region bound of an interval problem holds every member's value", "[linalg]") {
+  std::mt19937 rng(13);
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 2 + trial % 6;
+    const double rad = trial % 3 == 0 ? 1e-6 : trial % 3 == 1 ? 0.05 : 0.5;
+    Eigen::MatrixXd Pc(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) Pc(i, j) = N(rng);
+    Pc = (Pc + Pc.transpose()).eval();
+    Eigen::VectorXd bc(n);
+    for (int i = 0; i < n; ++i) bc(i) = N(rng);
+    IMatrix P(n, n);
+    IVector b(n);
+    for (int i = 0; i < n; ++i) {
+      b(i) = Interval(bc(i) - rad, bc(i) + rad);
+      for (int j = 0; j <= i; ++j) P(i, j) = P(j, i) = Interval(Pc(i, j) - rad, Pc(i, j) + rad);
+    }
+    const double u = trustRegionUpper(P, b);
+    double top = -std::numeric_limits<double>::infinity();
+    for (int s = 0; s < 200; ++s) {  // members: the corners' signs at random, and inner points
+      Eigen::MatrixXd Pm = Pc;
+      Eigen::VectorXd bm = bc;
+      for (int i = 0; i < n; ++i) {
+        bm(i) += rad * (s % 2 ? (U(rng) < 0.0 ? -1.0 : 1.0) : U(rng));
+        for (int j = 0; j <= i; ++j) Pm(i, j) = Pm(j, i) = Pc(i, j) + rad * (s % 2 ? (U(rng) < 0.0 ? -1.0 : 1.0) : U(rng));
+      }
+      const long double v = trValueAt(Pm, bm, trMaximiser(Pm, bm));
+      REQUIRE(u >= static_cast<double>(v) - 1e-13 * (1.0 + std::fabs(static_cast<double>(v))));
+      top = std::max(top, static_cast<double>(v));
+    }
+    if (rad < 1e-5) CHECK(u < top + 1e-4 * (1.0 + std::fabs(top)));  // narrow: close to the members' values
+  }
+}

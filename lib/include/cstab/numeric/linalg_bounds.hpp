@@ -38,6 +38,21 @@ struct EigenvalueBounds {
 // for n <= 50 on finite matrices).
 EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S);
 
+// Upper bound on the trust-region value sup_{||w|| <= 1} b . w + w^T P w, for every member of the
+// symmetric interval matrix P and the interval vector b together (equal sizes). By Lagrange's
+// dual, for any mu >= 0 with K = mu I - P positive definite it is at most mu + b^T K^-1 b / 4,
+// and for any y, b^T K^-1 b = 2 b . y - y^T K y + r^T K^-1 r (r = b - K y) <= 2 b . y - y^T K y +
+// ||r||^2 / (mu - lambda-bar), lambda-bar symmetricEigenvalueBounds' upper end. Taken with K over
+// P's members, and with K = mu I - Pm plus rho (every member of P is within rho of its midpoint
+// Pm in spectral norm, the radius symmetricEigenvalueBounds takes); the smaller. All of it is
+// interval arithmetic; floating point only chooses mu (a golden-section search over the bound
+// itself) and y ((mu I - Pm) y = b's midpoint, solved). It keeps the directions of b and of P's
+// top eigenvectors together, where max(0, lambda_max) + ||b|| takes their worst cases apart. On
+// a point problem it comes within the search's tolerance of the value itself; the widths of b
+// and P widen it, and it may then lie above that bound (take the smaller). Throws
+// InconclusiveBound where symmetricEigenvalueBounds does; +inf on non-finite input.
+double trustRegionUpper(const IMatrix& P, const IVector& b);
+
 // Bracket [lower, upper] on sigma_max of every member of M (point or interval matrix).
 // upper = sqrt of the eigenvalue bound of the smaller Gram matrix; lower = ||M v|| / ||v||
 // at the floating-point top right singular vector v, using the mignitude of each entry.
