@@ -865,6 +865,48 @@ TEST_CASE("alpha_dC's bound over the speed ball holds at rest on a friction join
   CHECK(checked > 100);
 }
 
+TEST_CASE("alpha_dC's bound over the speed ball comes within 1e-3 of the Panda's worst case on a narrow box there",
+          "[bounds][soundness]") {
+  // The box around the global search's witness (theta, the payload's centre of mass at the top of
+  // its range), 1e-4 wide, with the whole speed ball, the payload's mass and the friction
+  // coefficients over their ranges. Its upper end must hold the maximum over the sphere at the
+  // centre, at every vertex of the parameters (the ascent), and must come within the problem's
+  // rel_tol (1e-3) of it, or the branch-and-bound cannot settle the boxes around the worst case
+  // at any width: with 2 a^T L theta_dot and the cross term bounded apart, it was 1.0018 times
+  // it; with the trust-region bound over the friction ranges, 1.0013; now 1.00085.
+  const Setup s("data/problems/panda.yaml");
+  const QuantityKind k = QuantityKind::AlphaDC;
+  const VariableLayout L = layoutOf(s.bp, k);
+  const VecX<Interval> D = domainBox(s.bp, k);
+  Eigen::VectorXd q(6);
+  q << 0.19121732226360477, 0.013180161703301718, -1.8143424349395652, -2.8973, 2.4476261457221202, 2.8945249212768687;
+  REQUIRE(L.n == 6);
+  const double h = 1e-4;
+  VecX<Interval> b = D;
+  for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - h), std::min(D(i).hi(), q(i) + h));
+  const int o = L.n + L.nv;
+  const int cz = o + s.u.payloadMass() + 3;
+  b(cz) = Interval(D(cz).hi() - h, D(cz).hi());
+  std::mt19937 rng(61);
+  double best = 0.0;
+  long checked = 0;
+  for (unsigned mask = 0; mask < (1u << L.np); ++mask) {
+    Eigen::VectorXd z(L.size());
+    for (int i = 0; i < L.n; ++i) z(i) = b(i).mid();
+    z.segment(L.n, L.nv).setZero();
+    for (int i = 0; i < L.np; ++i) z(o + i) = (mask >> i) & 1u ? b(o + i).hi() : b(o + i).lo();
+    if (!inDomain(s.bp, k, z)) continue;
+    ++checked;
+    best = std::max(best, dcSpeedAscent(s.bp, L, z, rng));
+  }
+  REQUIRE(checked > 0);
+  // `enough` at the rel_tol above the maximum, as the branch-and-bound asks near the worst case
+  const double up = upperOverBox(s.bp, k, b, true, nullptr, best * 1.001);
+  INFO("upper " << up << ", ascent " << best << ", ratio " << up / best);
+  CHECK(best <= up);
+  CHECK(up <= best * 1.001);
+}
+
 TEST_CASE("alpha_dC's bound over the speed ball holds on wide boxes and stays near the sampled maximum", "[bounds][soundness]") {
   long checked = 0;
   const double puma = dcWideBoxesHold("data/problems/puma560.yaml", 0.1, 12, 41, &checked);

@@ -2695,8 +2695,9 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
   // + ||L theta_dot + Q[theta_dot, theta_dot]||^2  <= (R max |viscous| + R^2 sqrt(sum_j ||Q_j||^2))^2
   // with a and Q_j enclosed over the box, the friction parameters over their ranges, lambda_max
   // by the smaller of Weyl's bound and the mean-value form's (lambdaMaxSecondOrder) and ||Q_j||
-  // by Weyl's. The Coulomb branches are coulombBranches' with omit_rest: each bounds its smooth
-  // function over the whole ball.
+  // by Weyl's. The second and third lines, with ||L theta_dot||^2 from the fourth, are also bounded
+  // together (trustRegionUpper), below. The Coulomb branches are coulombBranches' with omit_rest:
+  // each bounds its smooth function over the whole ball.
   // Why: the sub-boxes' bounds take the speeds as a box, whose corners lie at sqrt(n) R, and
   // their quadratic part over the box costs up to n times its part over the ball; on wide boxes
   // of theta, where no speed is split, that swamped the bound (PUMA: the speeds change alpha_dC
@@ -2770,7 +2771,6 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       const Interval Ri(R), R2 = sqr(Ri);
       // sup ||Q[u, u]|| over unit u: Weyl's on each Q_j, or the payload's cap qc
       const Interval qn(std::min(sqrt_nonneg(qn2).hi(), qc));
-      const Interval quartic = sqr(Ri * Interval(vmax) + R2 * qn);
       std::vector<Interval> offs(cnt, Interval(0.0));
       for (int s = 0; s < ns; ++s) offs[n + s] = ct.T(th[s]);
       double worst = -kInf;
@@ -2832,6 +2832,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         // theta_dot = -2 m (J a) . H[theta_dot, theta_dot] = theta_dot^T (-2 m sum_j a_j T_j) theta_dot
         // (payloadColumns' triples), with a over the box. It keeps the directions of J a and H
         // together, where Cauchy-Schwarz takes the product of their norms
+        IMatrix Ptr = P;  // the enclosure of P that the trust-region bound below takes
         if (!crossT.empty()) {
           const Interval m2 = Interval(-2.0) * pif(p.uncertainty->payloadMass());
           IMatrix Ps = IMatrix::Constant(n, n, Interval(0.0));
@@ -2846,8 +2847,35 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
             if (b < cross) cross = b;  // not NaN
           } catch (const std::domain_error&) {  // no eigenvalue bound: the others stand
           }
+          Ptr = Ps;
         }
-        const double t = (Interval(Au) + Interval(2.0) * Ri * sqrt_nonneg(lin) + R2 * Interval(std::max(0.0, cross)) + quartic).hi();
+        // The terms of ||v||^2 that are linear and quadratic in theta_dot, 2 a^T L theta_dot +
+        // theta_dot^T (P + L^2) theta_dot (||L theta_dot||^2 taken from the quartic term): apart,
+        // 2 R ||a o viscous|| + R^2 max(0, lambda_max(P)) + R^2 vmax^2; together, the trust-region
+        // bound of R b . w + R^2 w^T (P + L^2) w over unit w, b = 2 L a = -2 viscous o a, which keeps
+        // the directions of b and of P's top eigenvectors together (near the Panda's witness, where
+        // the two are 1.18 and 3.90, it takes about 0.15 off their sum)
+        // Taken only where it may settle the box (it can take off at most the terms in b and L^2,
+        // and it costs about 5 % of the boxes of the Panda's 60 s run, where it seldom can), or
+        // where no `enough` is asked for.
+        const Interval lin_part = Interval(2.0) * Ri * sqrt_nonneg(lin) + R2 * sqr(Interval(vmax));
+        // the rest of the quartic term, (R vmax + R^2 qn)^2 - R^2 vmax^2
+        const Interval rest = Interval(2.0) * Ri * Interval(vmax) * R2 * qn + sqr(R2 * qn);
+        double quad = (lin_part + R2 * Interval(std::max(0.0, cross))).hi();
+        const double e2 = enough > 0.0 ? sqr(Interval(enough)).lo() : -kInf;
+        const double t_apart = (Interval(Au) + Interval(quad) + rest).hi();
+        if (!(enough > 0.0) || (t_apart > e2 && (Interval(t_apart) - lin_part).lo() <= e2)) try {
+          IMatrix Pt = Ptr;
+          IVector bt(n);
+          for (int j = 0; j < n; ++j) {
+            Pt(j, j) += sqr(viscous(j));
+            bt(j) = Ri * (Interval(-2.0) * viscous(j) * A.v(j));
+          }
+          const double tr = trustRegionUpper(R2 * Pt, bt);
+          if (tr < quad) quad = tr;  // not NaN
+        } catch (const std::domain_error&) {  // no eigenvalue bound: the terms apart stand
+        }
+        const double t = (Interval(Au) + Interval(quad) + rest).hi();
         if (std::isnan(t)) return kInf;  // no bound from this branch
         if (t > worst) {
           worst = t;
@@ -2993,9 +3021,19 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
     if (!settled) {
       int ball_split = -1;
       const double ball = ballBound(X[bv], bodyPi[bv], qcapOf(bv), ball_split);
+      // Where it leaves the box within 1 % of `enough`, the ball bound again at each vertex of
+      // the friction coefficients, each root's own (||v||^2 is convex in them, as in evalSub):
+      // it costs one ball bound per vertex, and takes the coefficients' ranges out of a's
+      // enclosure and of the trust-region bound's b (near the Panda's witness 9.4105 -> 9.4060)
+      const bool per_vertex = !fricV.empty() && ball > enough && enough > 0.0 && ball <= 1.01 * enough;
       for (Sub& e : roots) {
         e.ball = ball;
         e.ball_split = ball_split;
+        if (per_vertex) {
+          int sv = -1;
+          const double bf = ballBound(X[bv], piOf(bv, e.fv), qcapOf(bv), sv);
+          if (bf < e.ball) e.ball = bf, e.ball_split = sv;
+        }
         applyBall(e);
       }
     }
