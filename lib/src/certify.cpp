@@ -2773,13 +2773,14 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       const Interval qn(std::min(sqrt_nonneg(qn2).hi(), qc));
       std::vector<Interval> offs(cnt, Interval(0.0));
       for (int s = 0; s < ns; ++s) offs[n + s] = ct.T(th[s]);
+      // the payload's structure (PayloadCap), where formed: its triples, and J^T g to meet a with
+      const PayloadCap& pc = payloadOf().cap;
+      const std::vector<IMatrix>& crossT = pc.T;
+      const bool gmeet = !crossT.empty() && pc.gJ.size() == n;
+      const Interval mass = gmeet ? pif(p.uncertainty->payloadMass()) : Interval(0.0);
       double worst = -kInf;
       for (const Eigen::VectorXd& sigma : coulombBranches(p, S0, true)) {
         const VecX<Interval> cs = p.uncertainty->frictionTorque<Interval>(pif, VecX<Interval>::Constant(n, Interval(0.0)), &sigma);
-        const PayloadCap& pc = payloadOf().cap;
-        const std::vector<IMatrix>& crossT = pc.T;
-        const bool gmeet = !crossT.empty() && pc.gJ.size() == n;
-        const Interval mass = pif(p.uncertainty->payloadMass());
         VecX<IDual> ad(n);
         VecX<Interval> ac(n);
         for (int j = 0; j < n; ++j) {
@@ -2864,16 +2865,19 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
         double quad = (lin_part + R2 * Interval(std::max(0.0, cross))).hi();
         const double e2 = enough > 0.0 ? sqr(Interval(enough)).lo() : -kInf;
         const double t_apart = (Interval(Au) + Interval(quad) + rest).hi();
-        if (!(enough > 0.0) || (t_apart > e2 && (Interval(t_apart) - lin_part).lo() <= e2)) try {
-          IMatrix Pt = Ptr;
-          IVector bt(n);
-          for (int j = 0; j < n; ++j) {
-            Pt(j, j) += sqr(viscous(j));
-            bt(j) = Ri * (Interval(-2.0) * viscous(j) * A.v(j));
+        const bool may_settle = !(enough > 0.0) || (t_apart > e2 && (Interval(t_apart) - lin_part).lo() <= e2);
+        if (may_settle) {
+          try {
+            IMatrix Pt = Ptr;
+            IVector bt(n);
+            for (int j = 0; j < n; ++j) {
+              Pt(j, j) += sqr(viscous(j));
+              bt(j) = Ri * (Interval(-2.0) * viscous(j) * A.v(j));
+            }
+            const double tr = trustRegionUpper(R2 * Pt, bt);
+            if (tr < quad) quad = tr;  // not NaN
+          } catch (const std::domain_error&) {  // no eigenvalue bound: the terms apart stand
           }
-          const double tr = trustRegionUpper(R2 * Pt, bt);
-          if (tr < quad) quad = tr;  // not NaN
-        } catch (const std::domain_error&) {  // no eigenvalue bound: the terms apart stand
         }
         const double t = (Interval(Au) + Interval(quad) + rest).hi();
         if (std::isnan(t)) return kInf;  // no bound from this branch
