@@ -6,6 +6,7 @@
 #include "cstab/model/model_problem.hpp"
 #include "cstab/numeric/affine.hpp"
 #include "cstab/numeric/linalg_bounds.hpp"
+#include "tr_reference.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -865,15 +866,77 @@ TEST_CASE("alpha_dC's bound over the speed ball holds at rest on a friction join
   CHECK(checked > 100);
 }
 
+TEST_CASE("alpha_dC's second-order trust-region bound holds every member's value and stays close on narrow ranges",
+          "[bounds][soundness]") {
+  // G(t) = Gc + sum_i D_i t_i over t in [-h, h]^k and b over a box: every member's value (the
+  // secular equation's maximiser, tr_reference.hpp) must lie below the bound. The bound is made
+  // for a G with one dominant eigenvalue (alpha_dC's P near the Panda's witness: 3.9, then a
+  // trailing block the 2 x 2 reduction takes as mu I): there, on the narrow ranges, it must come
+  // within 2 % of the largest sampled value (+ 0.01).
+  std::mt19937 rng(67);
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  auto sym = [&](int n, double s) {
+    Eigen::MatrixXd M(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) M(i, j) = s * N(rng);
+    return Eigen::MatrixXd(M + M.transpose());
+  };
+  long finite = 0;
+  for (int trial = 0; trial < 48; ++trial) {
+    const int n = 2 + trial % 6, k = 1 + trial % 4;
+    const double h = trial % 2 ? 0.002 : 0.1;
+    const bool dominant = trial % 4 < 2;
+    Eigen::MatrixXd Gc = sym(n, dominant ? 0.1 : 1.0);
+    if (dominant) {
+      Eigen::VectorXd v(n);
+      for (int i = 0; i < n; ++i) v(i) = N(rng);
+      Gc += 8.0 * v.normalized() * v.normalized().transpose();
+    }
+    std::vector<Eigen::MatrixXd> Dp(k);
+    std::vector<IMatrix> D(k);
+    VecX<Interval> T(k);
+    for (int i = 0; i < k; ++i) {
+      Dp[i] = sym(n, 3.0);
+      D[i] = toInterval(Dp[i]);
+      T(i) = Interval(-h, h);
+    }
+    Eigen::VectorXd bc(n);
+    IVector b(n);
+    for (int i = 0; i < n; ++i) {
+      bc(i) = 2.0 * N(rng);
+      b(i) = Interval(bc(i) - h, bc(i) + h);
+    }
+    const double u = testing::trustRegionSecondOrder(toInterval(Gc), D, T, b);
+    if (!std::isfinite(u)) continue;
+    ++finite;
+    double top = -std::numeric_limits<double>::infinity();
+    for (int s = 0; s < 300; ++s) {
+      Eigen::MatrixXd G = Gc;
+      for (int i = 0; i < k; ++i) G += Dp[i] * (h * (s % 2 ? (U(rng) < 0.0 ? -1.0 : 1.0) : U(rng)));
+      Eigen::VectorXd bm = bc;
+      for (int i = 0; i < n; ++i) bm(i) += h * (s % 2 ? (U(rng) < 0.0 ? -1.0 : 1.0) : U(rng));
+      const double v = static_cast<double>(trValueAt(G, bm, trMaximiser(G, bm)));
+      INFO("trial " << trial << " (n " << n << ", h " << h << "): bound " << u << ", member value " << v);
+      REQUIRE(v <= u + 1e-12 * (1.0 + std::fabs(v)));
+      top = std::max(top, v);
+    }
+    if (dominant && h < 0.01) CHECK(u <= top + 0.02 * std::fabs(top) + 0.01);
+  }
+  CHECK(finite >= 40);
+}
+
 TEST_CASE("alpha_dC's bound over the speed ball comes within 1e-3 of the Panda's worst case on a narrow box there",
           "[bounds][soundness]") {
-  // The box around the global search's witness (theta, the payload's centre of mass at the top of
-  // its range), 1e-4 wide, with the whole speed ball, the payload's mass and the friction
-  // coefficients over their ranges. Its upper end must hold the maximum over the sphere at the
-  // centre, at every vertex of the parameters (the ascent), and must come within the problem's
-  // rel_tol (1e-3) of it, or the branch-and-bound cannot settle the boxes around the worst case
-  // at any width: with 2 a^T L theta_dot and the cross term bounded apart, it was 1.0018 times
-  // it; with the trust-region bound over the friction ranges, 1.0013; now 1.00085.
+  // Boxes around the global search's witness (theta, the payload's centre of mass at the top of
+  // its range), 1e-4 and 2e-3 wide, with the whole speed ball, the payload's mass and the friction
+  // coefficients over their ranges. Their upper ends must hold the maximum over the sphere at the
+  // centre, at every vertex of the parameters (the ascent). On the narrower one the upper end
+  // must come within the problem's rel_tol (1e-3) of it, or the branch-and-bound cannot settle
+  // the boxes around the worst case at any width: with 2 a^T L theta_dot and the cross term
+  // bounded apart it was 1.0018 times it, with the trust-region bound over the friction ranges
+  // 1.0013, now 1.00085. On the wider one, 1.0023 with trustRegionUpper alone, 1.00165 with
+  // trustRegionSecondOrder.
   const Setup s("data/problems/panda.yaml");
   const QuantityKind k = QuantityKind::AlphaDC;
   const VariableLayout L = layoutOf(s.bp, k);
@@ -881,30 +944,31 @@ TEST_CASE("alpha_dC's bound over the speed ball comes within 1e-3 of the Panda's
   Eigen::VectorXd q(6);
   q << 0.19121732226360477, 0.013180161703301718, -1.8143424349395652, -2.8973, 2.4476261457221202, 2.8945249212768687;
   REQUIRE(L.n == 6);
-  const double h = 1e-4;
-  VecX<Interval> b = D;
-  for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - h), std::min(D(i).hi(), q(i) + h));
   const int o = L.n + L.nv;
   const int cz = o + s.u.payloadMass() + 3;
-  b(cz) = Interval(D(cz).hi() - h, D(cz).hi());
   std::mt19937 rng(61);
-  double best = 0.0;
-  long checked = 0;
-  for (unsigned mask = 0; mask < (1u << L.np); ++mask) {
-    Eigen::VectorXd z(L.size());
-    for (int i = 0; i < L.n; ++i) z(i) = b(i).mid();
-    z.segment(L.n, L.nv).setZero();
-    for (int i = 0; i < L.np; ++i) z(o + i) = (mask >> i) & 1u ? b(o + i).hi() : b(o + i).lo();
-    if (!inDomain(s.bp, k, z)) continue;
-    ++checked;
-    best = std::max(best, dcSpeedAscent(s.bp, L, z, rng));
+  for (const auto& [h, ratio] : {std::pair{1e-4, 1.001}, std::pair{2e-3, 1.002}}) {
+    VecX<Interval> b = D;
+    for (int i = 0; i < L.n; ++i) b(i) = Interval(std::max(D(i).lo(), q(i) - h), std::min(D(i).hi(), q(i) + h));
+    b(cz) = Interval(D(cz).hi() - h, D(cz).hi());
+    double best = 0.0;
+    long checked = 0;
+    for (unsigned mask = 0; mask < (1u << L.np); ++mask) {
+      Eigen::VectorXd z(L.size());
+      for (int i = 0; i < L.n; ++i) z(i) = b(i).mid();
+      z.segment(L.n, L.nv).setZero();
+      for (int i = 0; i < L.np; ++i) z(o + i) = (mask >> i) & 1u ? b(o + i).hi() : b(o + i).lo();
+      if (!inDomain(s.bp, k, z)) continue;
+      ++checked;
+      best = std::max(best, dcSpeedAscent(s.bp, L, z, rng));
+    }
+    REQUIRE(checked > 0);
+    // `enough` at the rel_tol above the maximum, as the branch-and-bound asks near the worst case
+    const double up = upperOverBox(s.bp, k, b, true, nullptr, best * 1.001);
+    INFO("half-width " << h << ": upper " << up << ", ascent " << best << ", ratio " << up / best);
+    CHECK(best <= up);
+    CHECK(up <= best * ratio);
   }
-  REQUIRE(checked > 0);
-  // `enough` at the rel_tol above the maximum, as the branch-and-bound asks near the worst case
-  const double up = upperOverBox(s.bp, k, b, true, nullptr, best * 1.001);
-  INFO("upper " << up << ", ascent " << best << ", ratio " << up / best);
-  CHECK(best <= up);
-  CHECK(up <= best * 1.001);
 }
 
 TEST_CASE("alpha_dC's bound over the speed ball holds on wide boxes and stays near the sampled maximum", "[bounds][soundness]") {

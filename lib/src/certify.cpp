@@ -1305,6 +1305,75 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   return r.hi();
 }
 
+// sup over unit w of b . w + w^T G w, for every symmetric G = Gc + sum_i D_i t_i with t in T and
+// every b in the interval vector b (second order in G; +inf where no bound forms). With the
+// exactly orthogonal Householder H of lambdaMaxSecondOrder (from the midpoint's top eigenvector)
+// and x = H w = (x0, y): w^T G w = x^T (H G H) x <= beta x0^2 + 2 E |x0| |y| + mu |y|^2 (beta, E,
+// mu as there, mu by Weyl's bound and the deflation on the trailing block) and b . w = (H b) . x
+// <= c1 |x0| + c2 |y| (c1 = |(H b)_0|, c2 = ||(H b)_rest||), so the value is at most the 2 x 2
+// trust-region value of ([beta E; E mu], (c1, c2)) over s^2 + t^2 <= 1 (trustRegionUpper). It
+// keeps the mean-value structure of G where trustRegionUpper takes G's enclosure, whose width
+// over a box of a few milliradians already swamps what b's direction gains.
+double trustRegionSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, const VecX<Interval>& T,
+                              const IVector& b) {
+  const Eigen::Index n = Gc.rows();
+  if (n < 2) return kInf;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(symmetricMidpoint(Gc));
+  if (es.info() != Eigen::Success) return kInf;
+  Eigen::VectorXd v = es.eigenvectors().col(n - 1);
+  v /= v.norm();
+  const double sg = v(0) >= 0.0 ? 1.0 : -1.0;
+  Eigen::VectorXd u = v;
+  u(0) += sg;
+  VecX<Interval> U(n);
+  Interval uu(0.0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    U(i) = Interval(u(i));
+    uu += sqr(U(i));
+  }
+  const Interval two_over = Interval(2.0) / uu;
+  IMatrix H(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) H(i, j) = Interval(i == j ? 1.0 : 0.0) - two_over * U(i) * U(j);
+  const IMatrix Bc = mul(mul(H, Gc), H);
+  IMatrix B = Bc;
+  std::vector<IMatrix> Dt(D.size());
+  for (size_t i = 0; i < D.size(); ++i) {
+    if (isZero(T(i))) continue;
+    const IMatrix Dh = mul(mul(H, D[i]), H);
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index c = 0; c < n; ++c) B(a, c) += Dh(a, c) * T(i);
+    Dt[i] = Dh.bottomRightCorner(n - 1, n - 1);
+  }
+  Interval e2(0.0);
+  for (Eigen::Index j = 1; j < n; ++j) e2 += sqr(Interval(std::max(B(0, j).mag(), B(j, 0).mag())));
+  double mu = kInf;
+  try {
+    mu = symmetricEigenvalueBounds(IMatrix(B.bottomRightCorner(n - 1, n - 1))).max_upper;
+  } catch (const InconclusiveBound&) {  // the deflation below may still bound it
+  }
+  mu = tighter(mu, lambdaMaxSecondOrder(IMatrix(Bc.bottomRightCorner(n - 1, n - 1)), Dt, T));
+  const double beta = B(0, 0).hi();
+  if (!std::isfinite(mu) || !std::isfinite(beta) || !std::isfinite(e2.hi())) return kInf;
+  Interval hb0(0.0), rest2(0.0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Interval hb(0.0);
+    for (Eigen::Index j = 0; j < n; ++j) hb += H(i, j) * b(j);
+    if (i == 0)
+      hb0 = hb;
+    else
+      rest2 += sqr(hb);
+  }
+  IMatrix M2(2, 2);
+  const Interval E = sqrt_nonneg(Interval(e2.hi()));
+  M2(0, 0) = Interval(beta);
+  M2(1, 1) = Interval(mu);
+  M2(0, 1) = M2(1, 0) = Interval(E.hi());
+  IVector c(2);
+  c << Interval(hb0.mag()), Interval(sqrt_nonneg(rest2).hi());
+  return trustRegionUpper(M2, c);
+}
+
 // The congruence that lambdaMinRelative and m1Centred scale a symmetric positive definite M by:
 // X the inverse of the floating-point Cholesky factor of M's (symmetrised) midpoint, X and X^T as
 // point interval matrices, and an upper bound on lambda_max(X^T X) = ||X||^2. False where the
@@ -2874,7 +2943,12 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
               Pt(j, j) += sqr(viscous(j));
               bt(j) = Ri * (Interval(-2.0) * viscous(j) * A.v(j));
             }
-            const double tr = trustRegionUpper(R2 * Pt, bt);
+            double tr = trustRegionUpper(R2 * Pt, bt);
+            IMatrix Pct = Pc;  // and to second order in the angles, from P's centre and slopes
+            for (int j = 0; j < n; ++j) Pct(j, j) += sqr(viscous(j));
+            std::vector<IMatrix> dPt(ns);
+            for (int s = 0; s < ns; ++s) dPt[s] = R2 * dP[s];
+            tr = tighter(tr, trustRegionSecondOrder(R2 * Pct, dPt, T, bt));
             if (tr < quad) quad = tr;  // not NaN
           } catch (const std::domain_error&) {  // no eigenvalue bound: the terms apart stand
           }
@@ -4707,6 +4781,12 @@ double testing::frozenInertiaBound(const BoundsProblem& p, const VecX<Interval>&
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaM1);
   if (L.payload.body < 0 || box.size() != L.size()) return kInf;
   return cstab::frozenInertiaBound(p, L, box, enough, max_cells);
+}
+
+double testing::trustRegionSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, const VecX<Interval>& T,
+                                       const IVector& b) {
+  if (Gc.rows() != Gc.cols() || b.size() != Gc.rows() || static_cast<size_t>(T.size()) != D.size()) return kInf;
+  return cstab::trustRegionSecondOrder(Gc, D, T, b);
 }
 
 }  // namespace cstab

@@ -99,6 +99,10 @@ VecX<Interval> payloadGravityOver(const BoundsProblem& p, const VecX<Interval>& 
 // alpha_dC's vector C-bar(theta, theta_dot) - C_pi(theta, theta_dot) plus friction at z (its
 // layout), in floating point: quantityAt is its norm.
 Eigen::VectorXd dcVectorAt(const BoundsProblem& p, const Eigen::VectorXd& z);
+// alpha_dC's second-order trust-region bound: an upper bound on sup over unit w of b . w + w^T G w
+// for every symmetric G = Gc + sum_i D_i t_i with t in T and every b in the interval vector b;
+// +inf where none forms.
+double trustRegionSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, const VecX<Interval>& T, const IVector& b);
 }  // namespace testing
 
 // Constraints h(theta) <= 0 that every configuration of W satisfies and that do not depend on
