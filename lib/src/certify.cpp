@@ -1218,6 +1218,27 @@ Eigen::MatrixXd symmetricMidpoint(const IMatrix& M) {
   return 0.5 * (Mm + Mm.transpose());
 }
 
+// The Householder H = I - 2 u u^T / (u^T u), u = v + s e1 (s the sign of v_0), for a unit vector
+// v: exactly orthogonal and symmetric for any non-zero u (the enclosure holds that matrix), its
+// first column -s v up to rounding of v (which only costs tightness).
+IMatrix householderTo(const Eigen::VectorXd& v) {
+  const Eigen::Index n = v.size();
+  const double s = v(0) >= 0.0 ? 1.0 : -1.0;
+  Eigen::VectorXd u = v;
+  u(0) += s;
+  VecX<Interval> U(n);
+  Interval uu(0.0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    U(i) = Interval(u(i));
+    uu += sqr(U(i));
+  }
+  const Interval two_over = Interval(2.0) / uu;
+  IMatrix H(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) H(i, j) = Interval(i == j ? 1.0 : 0.0) - two_over * U(i) * U(j);
+  return H;
+}
+
 // lambda_max of every symmetric matrix G = Gc + sum_i D_i t_i with t in T (second order; see
 // the header). Gc, D_i are interval matrices; returns +inf if no bound can be formed.
 //
@@ -1242,21 +1263,7 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
   if (es.info() != Eigen::Success) return kInf;
   Eigen::VectorXd v = es.eigenvectors().col(n - 1);
   v /= v.norm();
-  // Householder H = I - 2 u u^T / (u^T u), u = v + s e1: exactly orthogonal and symmetric for
-  // any non-zero u; its first column is -s v up to rounding of v (which only costs tightness).
-  const double s = v(0) >= 0.0 ? 1.0 : -1.0;
-  Eigen::VectorXd u = v;
-  u(0) += s;
-  VecX<Interval> U(n);
-  Interval uu(0.0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    U(i) = Interval(u(i));
-    uu += sqr(U(i));
-  }
-  const Interval two_over = Interval(2.0) / uu;
-  IMatrix H(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) H(i, j) = Interval(i == j ? 1.0 : 0.0) - two_over * U(i) * U(j);
+  const IMatrix H = householderTo(v);
   const IMatrix Bc = mul(mul(H, Gc), H);
   IMatrix B = Bc;
   std::vector<IMatrix> Dh(D.size());
@@ -1322,19 +1329,7 @@ double trustRegionSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, 
   if (es.info() != Eigen::Success) return kInf;
   Eigen::VectorXd v = es.eigenvectors().col(n - 1);
   v /= v.norm();
-  const double sg = v(0) >= 0.0 ? 1.0 : -1.0;
-  Eigen::VectorXd u = v;
-  u(0) += sg;
-  VecX<Interval> U(n);
-  Interval uu(0.0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    U(i) = Interval(u(i));
-    uu += sqr(U(i));
-  }
-  const Interval two_over = Interval(2.0) / uu;
-  IMatrix H(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) H(i, j) = Interval(i == j ? 1.0 : 0.0) - two_over * U(i) * U(j);
+  const IMatrix H = householderTo(v);
   const IMatrix Bc = mul(mul(H, Gc), H);
   IMatrix B = Bc;
   std::vector<IMatrix> Dt(D.size());
