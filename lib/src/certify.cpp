@@ -1239,6 +1239,55 @@ IMatrix householderTo(const Eigen::VectorXd& v) {
   return H;
 }
 
+// The first step of lambdaMaxSecondOrder's deflation, for G = Gc + sum_i D_i t_i with t in T
+// (n >= 2): H the Householder of the top eigenvector of Gc's midpoint, every member's H G H in
+// B = Bc + sum_i Dh_i t_i (Bc = H Gc H, Dh_i = H D_i H, formed only where T_i is not 0), beta >=
+// B_00 and e2 >= ||B_0,rest||^2, and the midpoint's eigenvalues (ascending). ok false where the
+// eigensolver fails.
+struct TopSplit {
+  bool ok = false;
+  IMatrix H, Bc, B;
+  std::vector<IMatrix> Dh;
+  Eigen::VectorXd lc;
+  double beta = kInf;
+  Interval e2 = Interval(0.0);
+  // the trailing blocks, for the deflation's next level (Dh's only where T_i is not 0: the
+  // others are never read)
+  IMatrix trailingBc() const { return Bc.bottomRightCorner(Bc.rows() - 1, Bc.cols() - 1); }
+  std::vector<IMatrix> trailingD(const VecX<Interval>& T) const {
+    std::vector<IMatrix> Dt(Dh.size());
+    for (size_t i = 0; i < Dh.size(); ++i)
+      if (!isZero(T(static_cast<Eigen::Index>(i)))) Dt[i] = Dh[i].bottomRightCorner(Dh[i].rows() - 1, Dh[i].cols() - 1);
+    return Dt;
+  }
+};
+TopSplit topSplit(const IMatrix& Gc, const std::vector<IMatrix>& D, const VecX<Interval>& T) {
+  TopSplit r;
+  const Eigen::Index n = Gc.rows();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(symmetricMidpoint(Gc));
+  if (es.info() != Eigen::Success) return r;
+  Eigen::VectorXd v = es.eigenvectors().col(n - 1);
+  v /= v.norm();
+  r.H = householderTo(v);
+  r.Bc = mul(mul(r.H, Gc), r.H);
+  r.B = r.Bc;
+  r.Dh.resize(D.size());
+  for (size_t i = 0; i < D.size(); ++i) {
+    if (isZero(T(static_cast<Eigen::Index>(i)))) continue;
+    r.Dh[i] = mul(mul(r.H, D[i]), r.H);
+    for (Eigen::Index a = 0; a < n; ++a)
+      for (Eigen::Index b = 0; b < n; ++b) r.B(a, b) += r.Dh[i](a, b) * T(static_cast<Eigen::Index>(i));
+  }
+  r.beta = r.B(0, 0).hi();
+  for (Eigen::Index j = 1; j < n; ++j) {
+    const double mg = std::max(r.B(0, j).mag(), r.B(j, 0).mag());
+    r.e2 += sqr(Interval(mg));
+  }
+  r.lc = es.eigenvalues();
+  r.ok = true;
+  return r;
+}
+
 // lambda_max of every symmetric matrix G = Gc + sum_i D_i t_i with t in T (second order; see
 // the header). Gc, D_i are interval matrices; returns +inf if no bound can be formed.
 //
@@ -1259,26 +1308,11 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
       if (!isZero(T(i))) g += D[i](0, 0) * T(i);
     return g.hi();
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(symmetricMidpoint(Gc));
-  if (es.info() != Eigen::Success) return kInf;
-  Eigen::VectorXd v = es.eigenvectors().col(n - 1);
-  v /= v.norm();
-  const IMatrix H = householderTo(v);
-  const IMatrix Bc = mul(mul(H, Gc), H);
-  IMatrix B = Bc;
-  std::vector<IMatrix> Dh(D.size());
-  for (size_t i = 0; i < D.size(); ++i) {
-    if (isZero(T(i))) continue;
-    Dh[i] = mul(mul(H, D[i]), H);
-    for (Eigen::Index a = 0; a < n; ++a)
-      for (Eigen::Index b = 0; b < n; ++b) B(a, b) += Dh[i](a, b) * T(i);
-  }
-  const double beta = B(0, 0).hi();
-  Interval e2(0.0);
-  for (Eigen::Index j = 1; j < n; ++j) {
-    const double mg = std::max(B(0, j).mag(), B(j, 0).mag());
-    e2 += sqr(Interval(mg));
-  }
+  const TopSplit sp = topSplit(Gc, D, T);
+  if (!sp.ok) return kInf;
+  const IMatrix& B = sp.B;
+  const double beta = sp.beta;
+  const Interval& e2 = sp.e2;
   // Both bound lambda_max(G'): one perturbation radius over the block (Weyl), and the deflation,
   // which costs more. The deflation is tried only where the block is graded: some of its
   // eigenvalues (at the centre) are far larger in magnitude than its top one l2 and the gap to
@@ -1294,16 +1328,13 @@ double lambdaMaxSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, co
     } catch (const InconclusiveBound&) {  // no Weyl bound (see symmetricEigenvalueBounds): deflate instead
     }
   }
-  const Eigen::VectorXd& lc = es.eigenvalues();  // ascending
+  const Eigen::VectorXd& lc = sp.lc;  // ascending
   const double l2 = lc(n - 2);
   const bool graded = std::max(std::fabs(lc(0)), std::fabs(l2)) > 8.0 * (std::fabs(l2) + std::fabs(lc(n - 1) - l2));
   if (!std::isfinite(mu) ||  // a 1 x 1 block (exact, cheap), or Weyl failed
       (graded && (!(mu < beta) || (e2.hi() > 1e-6 * (beta - mu) * (std::fabs(beta) + std::sqrt(e2.hi())) &&
                                    mu - l2 > 0.5 * (beta - mu))))) {
-    std::vector<IMatrix> Dt(D.size());
-    for (size_t i = 0; i < D.size(); ++i)
-      if (!isZero(T(i))) Dt[i] = Dh[i].bottomRightCorner(n - 1, n - 1);  // others are never read
-    mu = tighter(mu, lambdaMaxSecondOrder(IMatrix(Bc.bottomRightCorner(n - 1, n - 1)), Dt, T));
+    mu = tighter(mu, lambdaMaxSecondOrder(sp.trailingBc(), sp.trailingD(T), T));
   }
   if (!std::isfinite(mu)) return kInf;
   // lambda_max <= (beta + mu + sqrt((beta - mu)^2 + 4 e^2)) / 2, increasing in beta, mu, e^2
@@ -1325,30 +1356,17 @@ double trustRegionSecondOrder(const IMatrix& Gc, const std::vector<IMatrix>& D, 
                               const IVector& b) {
   const Eigen::Index n = Gc.rows();
   if (n < 2) return kInf;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(symmetricMidpoint(Gc));
-  if (es.info() != Eigen::Success) return kInf;
-  Eigen::VectorXd v = es.eigenvectors().col(n - 1);
-  v /= v.norm();
-  const IMatrix H = householderTo(v);
-  const IMatrix Bc = mul(mul(H, Gc), H);
-  IMatrix B = Bc;
-  std::vector<IMatrix> Dt(D.size());
-  for (size_t i = 0; i < D.size(); ++i) {
-    if (isZero(T(i))) continue;
-    const IMatrix Dh = mul(mul(H, D[i]), H);
-    for (Eigen::Index a = 0; a < n; ++a)
-      for (Eigen::Index c = 0; c < n; ++c) B(a, c) += Dh(a, c) * T(i);
-    Dt[i] = Dh.bottomRightCorner(n - 1, n - 1);
-  }
-  Interval e2(0.0);
-  for (Eigen::Index j = 1; j < n; ++j) e2 += sqr(Interval(std::max(B(0, j).mag(), B(j, 0).mag())));
+  const TopSplit sp = topSplit(Gc, D, T);
+  if (!sp.ok) return kInf;
+  const IMatrix& H = sp.H;
+  const double beta = sp.beta;
+  const Interval& e2 = sp.e2;
   double mu = kInf;
   try {
-    mu = symmetricEigenvalueBounds(IMatrix(B.bottomRightCorner(n - 1, n - 1))).max_upper;
+    mu = symmetricEigenvalueBounds(IMatrix(sp.B.bottomRightCorner(n - 1, n - 1))).max_upper;
   } catch (const InconclusiveBound&) {  // the deflation below may still bound it
   }
-  mu = tighter(mu, lambdaMaxSecondOrder(IMatrix(Bc.bottomRightCorner(n - 1, n - 1)), Dt, T));
-  const double beta = B(0, 0).hi();
+  mu = tighter(mu, lambdaMaxSecondOrder(sp.trailingBc(), sp.trailingD(T), T));
   if (!std::isfinite(mu) || !std::isfinite(beta) || !std::isfinite(e2.hi())) return kInf;
   Interval hb0(0.0), rest2(0.0);
   for (Eigen::Index i = 0; i < n; ++i) {
