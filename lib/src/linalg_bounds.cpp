@@ -51,16 +51,13 @@ double symmetricRadius(const IMatrix& S, Eigen::MatrixXd& Sm) {
   }
   return r;
 }
-}  // namespace
 
-EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S) {
-  const Eigen::Index n = S.rows();
-  if (n != S.cols()) throw std::invalid_argument("symmetricEigenvalueBounds: matrix is not square");
-  if (n == 0) return {0.0, 0.0};
-  Eigen::MatrixXd Sm;
-  const double r = symmetricRadius(S, Sm);  // every member is within r of Sm
 
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Sm);
+// The bounds for every matrix within r of the symmetric Sm (spectral norm), from es, Sm's
+// floating-point eigendecomposition (n >= 1)
+EigenvalueBounds eigenvalueBoundsNear(const Eigen::MatrixXd& Sm, const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& es,
+                                      double r) {
+  const Eigen::Index n = Sm.rows();
   if (es.info() != Eigen::Success) throw InconclusiveBound("symmetric eigensolver failed");
   const Eigen::MatrixXd& V = es.eigenvectors();
   const Eigen::VectorXd& l = es.eigenvalues();
@@ -84,6 +81,17 @@ EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S) {
   const double base_max = lmax >= 0.0 ? up(lmax * up(1.0 + eta)) : up(lmax * down(1.0 - eta));
   return {down(base_min - pert), up(base_max + pert)};
 }
+}  // namespace
+
+EigenvalueBounds symmetricEigenvalueBounds(const IMatrix& S) {
+  const Eigen::Index n = S.rows();
+  if (n != S.cols()) throw std::invalid_argument("symmetricEigenvalueBounds: matrix is not square");
+  if (n == 0) return {0.0, 0.0};
+  Eigen::MatrixXd Sm;
+  const double r = symmetricRadius(S, Sm);  // every member is within r of Sm
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Sm);
+  return eigenvalueBoundsNear(Sm, es, r);
+}
 
 double trustRegionUpper(const IMatrix& P, const IVector& b) {
   const Eigen::Index n = P.rows();
@@ -91,7 +99,7 @@ double trustRegionUpper(const IMatrix& P, const IVector& b) {
   if (n == 0) return 0.0;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Eigen::MatrixXd Pm;
-  const double rho = symmetricRadius(P, Pm);
+  const double rho = symmetricRadius(P, Pm);  // Pm: P's symmetrised midpoint
   const IMatrix Pi = toInterval(Pm);
   double bmag2 = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) bmag2 = up(bmag2 + up(b(i).mag() * b(i).mag()));
@@ -152,9 +160,11 @@ double trustRegionUpper(const IMatrix& P, const IVector& b) {
   // w^T Pm w + rho over the unit ball (the point problem (Pm, b), plus rho); or K over P itself,
   // its width then in r. The first is the tighter where P's width is spread over many entries,
   // the second where y is small along the wide ones.
-  const double shifted = search(Pi, symmetricEigenvalueBounds(Pi).max_upper, rho);
+  // (lambda-bar from Pm's one eigendecomposition: for Pm itself, r = 0, and for P's members, r = rho,
+  // as symmetricEigenvalueBounds(Pi) and (P) would form them)
+  const double shifted = search(Pi, eigenvalueBoundsNear(Pm, es, 0.0).max_upper, rho);
   if (!(rho > 0.0)) return shifted;
-  return std::min(shifted, search(P, symmetricEigenvalueBounds(P).max_upper, 0.0));
+  return std::min(shifted, search(P, eigenvalueBoundsNear(Pm, es, rho).max_upper, 0.0));
 }
 
 Interval sigmaMaxBracket(const IMatrix& M) {
