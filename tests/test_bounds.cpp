@@ -1333,6 +1333,77 @@ TEST_CASE("the payload's cross form and gravity torques are alpha_dC's at points
   }
 }
 
+TEST_CASE("alpha_dC's bound on the payload's gravity and Coulomb torques holds sampled sums and closes on narrow boxes",
+          "[bounds][soundness]") {
+  // payloadGravityBound: sum_j (m |gJ_j| + mu_j)^2 <= bound over a box, gJ = J^T g in affine form on
+  // pieces of it (the ball bound's ||a||^2 on every Coulomb branch, |Coulomb_j| <= mu_j). Checked
+  // against alpha_dC's own vector at rest (dcVectorAt: the difference bodies' gravity torques,
+  // friction 0), at random points of boxes of several widths with the payload's centre of mass
+  // whole; and on narrow boxes, the bound against the largest sampled sum.
+  std::mt19937 rng(173);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (const char* file : {"data/problems/panda.yaml", "data/problems/puma560.yaml"}) {
+    const Setup s(file);
+    const VariableLayout L = layoutOf(s.bp, QuantityKind::AlphaDC);
+    REQUIRE(L.payload.body >= 0);
+    const VecX<Interval> D = domainBox(s.bp, QuantityKind::AlphaDC);
+    const int n = L.n, off = L.n + L.nv, mass = off + s.u.payloadMass();
+    for (double half : {0.003, 0.05, 0.4}) {
+      double log_r = 0.0, log_p = 0.0;  // bound / sampled maximum; 8 pieces' bound / one piece's
+      int boxes = 0;
+      for (const Eigen::VectorXd& q0 : sampleLimits(s.m, 10, 179)) {
+        VecX<Interval> box = D;
+        for (int i = 0; i < n; ++i) box(i) = Interval(std::max(D(i).lo(), q0(i) - half), std::min(D(i).hi(), q0(i) + half));
+        VecX<Interval> mu(n);
+        Eigen::VectorXd mud(n);
+        for (int j = 0; j < n; ++j) mu(j) = Interval(mud(j) = 0.5 * u01(rng));
+        // payloadGravityOver: payloadColumns' m J^T g met with the pieces' hull (the cap's 8 pieces)
+        const VecX<Interval> gbox = testing::payloadGravityOver(s.bp, box);
+        REQUIRE(gbox.size() == n);
+        double one = 0.0;
+        for (int pieces : {1, 8}) {
+          const double bound = testing::payloadGravityBound(s.bp, box, mu, pieces);
+          if (pieces == 1) one = bound;
+          REQUIRE(std::isfinite(bound));
+          double top = 0.0;
+          for (int t = 0; t < 60; ++t) {
+            Eigen::VectorXd z = Eigen::VectorXd::Zero(L.size());
+            for (int i = 0; i < L.size(); ++i)
+              if (i < L.n || i >= off) z(i) = box(i).lo() + (box(i).hi() - box(i).lo()) * (t % 4 == 0 ? std::round(u01(rng)) : u01(rng));
+            if (L.drop_last) z(n - 1) = 0.0;  // held at 0 in the enclosures: gravity does not depend on it
+            z(mass) = box(mass).hi();
+            const Eigen::VectorXd v0 = testing::dcVectorAt(s.bp, z);
+            double sum = 0.0;
+            for (int j = 0; j < n; ++j) sum += (std::fabs(v0(j)) + mud(j)) * (std::fabs(v0(j)) + mud(j));
+            INFO(file << ", half-width " << half << ", " << pieces << " pieces, theta " << z.head(n).transpose() << ": sum "
+                      << sum << " against the bound " << bound);
+            CHECK(sum <= bound * (1.0 + 1e-9));
+            top = std::max(top, sum);
+            for (int j = 0; j < n; ++j) {
+              INFO("joint " << j << ": gravity " << v0(j) << " against [" << gbox(j).lo() << ", " << gbox(j).hi() << "]");
+              CHECK(v0(j) <= gbox(j).hi() + 1e-9 * (1.0 + std::fabs(v0(j))));
+              CHECK(v0(j) >= gbox(j).lo() - 1e-9 * (1.0 + std::fabs(v0(j))));
+            }
+          }
+          if (pieces == 8) {
+            log_r += std::log(bound / top);
+            log_p += std::log(bound / one);
+            ++boxes;
+          }
+        }
+      }
+      const double r = std::exp(log_r / boxes), rp = std::exp(log_p / boxes);
+      INFO(file << ", half-width " << half << ": bound / sampled maximum, geometric mean " << r << "; 8 pieces / 1 piece " << rp
+                << " (" << boxes << " boxes)");
+      // measured (2026-12-25): the Panda 1.0017, 1.030, 2.53 and the PUMA 1.0020, 1.055, 1.23 at
+      // half-widths 0.003, 0.05, 0.4 (60 samples: on the widest boxes the sampled maximum is low);
+      // 8 pieces against one, 0.997, 0.937, 0.424 and 0.999, 0.974, 0.507
+      CHECK(r <= (half < 0.01 ? 1.01 : half < 0.1 ? 1.1 : 3.5));
+      CHECK(rp <= (half < 0.1 ? 1.0 : 0.7));
+    }
+  }
+}
+
 TEST_CASE("alpha_dC's W multipliers with theta_n dropped and the tip off the last axis: the enclosures hold",
           "[bounds][soundness]") {
   // The PUMA with its flange frame (the tip) moved off joint 6's axis: C-bar - C_pi still does not

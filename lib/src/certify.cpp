@@ -1018,6 +1018,194 @@ double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J, cons
   return std::min({symmetricEigenvalueBounds(mul(J, IMatrix(J.transpose()))).max_upper, payloadJacobianNorm2(pr), cols.gram});
 }
 
+// alpha_dC: a point-mass payload's gravity torques gJ = J^T g (J its point's Jacobian, g the
+// chain's gravity: payloadColumns' gJ) over a box, as first-order affine forms (IAffine) on
+// pieces of it. The symbols are the box's free angles up to the payload's body and its centre of
+// mass's free coordinates; the mass is left out (the torques are m gJ). Over a piece,
+//   gJ(theta, c) in c0 + G u + [-e, e],   u in [-1, 1]^K,
+// so for m in [0, mtop] and any Coulomb torques |cs_j| <= mu_j (every branch of their law),
+//   ||m gJ - cs|| <= max_u ||mtop |c0 + G u| + mu|| + mtop ||e||,
+// and the maximum of that convex function of u over the cube is at one of its 2^K vertices
+// (gravityTorqueBound). On the Panda's wide boxes at the top of its heap after 60 s (0.2-1.4 rad
+// in five angles), the mean-value bound of ||a||^2 there is 111, the interval columns' 106, the
+// affine form's 102 on the box and 90 on 16 pieces, against 82.5 at 20 000 sampled points
+// (docs/bounds.md, "||a||^2 on wide boxes").
+struct GravityForm {
+  Eigen::VectorXd c, e;  // (n) the forms' centres (exact) and remainders' radii (upper bounds)
+  Eigen::MatrixXd G;     // (n x K) their coefficients (exact)
+  VecX<Interval> range;  // (n) each torque's range over the piece
+};
+struct GravityPieces {
+  std::vector<GravityForm> f;  // empty where not formed
+  VecX<Interval> hull;         // (n) each torque's range over the box: the hull of the pieces'
+};
+// The box's variables that are symbols of gravityForm: the free angles up to the payload's body
+// (angles held at 0 by the layout are not), and the payload's free centre-of-mass coordinates
+std::vector<int> gravitySymbols(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
+  std::vector<int> v;
+  for (int i = 0; i <= L.payload.body && i < L.n; ++i) {
+    if ((L.drop_first && i == 0) || (L.drop_last && i == L.n - 1)) continue;
+    if (box(i).width() > 0.0) v.push_back(i);
+  }
+  const int pm = L.n + L.nv + p.uncertainty->payloadMass();
+  for (int i = pm + 1; i <= pm + 3; ++i)
+    if (box(i).width() > 0.0) v.push_back(i);
+  return v;
+}
+// gJ's affine form over a piece (vars: gravitySymbols of the box it is cut from); throws
+// std::domain_error where the form is not finite
+GravityForm gravityForm(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& piece, const std::vector<int>& vars) {
+  const RobotModel& m = p.robot();
+  const PayloadSite& site = L.payload;
+  const int n = L.n, b = site.body, K = static_cast<int>(vars.size());
+  const int pm = L.n + L.nv + p.uncertainty->payloadMass();
+  VecX<IAffine> z(piece.size());
+  for (Eigen::Index i = 0; i < piece.size(); ++i) z(i) = IAffine(piece(i));
+  for (int k = 0; k < K; ++k) z(vars[static_cast<size_t>(k)]) = IAffine::variable(piece(vars[static_cast<size_t>(k)]), k, K);
+  VecX<IAffine> q = z.head(n);
+  zeroInvariantAngles(L, q);
+  const Vec3<IAffine> com(z(pm + 1), z(pm + 2), z(pm + 3));
+  std::vector<RelFrame<IAffine>> st(static_cast<size_t>(b + 1));
+  std::vector<Vec3<IAffine>> pos(st.size());
+  Vec3<IAffine> pl = Vec3<IAffine>(detail::cast3<IAffine>(site.p) + detail::mul(detail::cast3<IAffine>(site.R), com));
+  for (int l = b; l >= 0; --l) {
+    st[static_cast<size_t>(l)] = jointStep<IAffine>(m.joints[static_cast<size_t>(l)], q(l));
+    pos[static_cast<size_t>(l)] = pl;
+    pl = st[static_cast<size_t>(l)].p + detail::mul(st[static_cast<size_t>(l)].R, pl);
+  }
+  Vec3<IAffine> gl = detail::cast3<IAffine>(m.gravity);
+  std::vector<IAffine> torque(st.size());
+  for (int l = 0; l <= b; ++l) {
+    gl = detail::mul(Mat3<IAffine>(st[static_cast<size_t>(l)].R.transpose()), gl);
+    const Vec3<IAffine> cl = detail::cross(detail::cast3<IAffine>(m.joints[static_cast<size_t>(l)].axis), pos[static_cast<size_t>(l)]);
+    torque[static_cast<size_t>(l)] = cl(0) * gl(0) + cl(1) * gl(1) + cl(2) * gl(2);
+  }
+  GravityForm f{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, K), VecX<Interval>::Constant(n, Interval(0.0))};
+  for (int j = 0; j <= b && j < n; ++j) {  // the joints after the payload's body do not move it: 0 there
+    const IAffine& t = torque[static_cast<size_t>(j)];
+    if (!t.isFinite()) throw std::domain_error("gravityForm: the form overflowed");
+    f.c(j) = t.c;
+    f.e(j) = t.e;
+    for (int k = 0; k < K; ++k) f.G(j, k) = t.coeff(k);
+    f.range(j) = t.range();
+  }
+  return f;
+}
+// sup over the pieces of sum_j (mtop |gJ_j| + mu_j)^2 (mtop, mu_j >= 0), from the vertices of each
+// piece's cube and the remainders' norm. The vertices are visited in Gray-code order, each from the
+// last by one symbol's sign (v_j += or -= 2 G_jk), in floating point: after at most 2^K + K such
+// additions, each of terms at most 2 S_j in magnitude (S_j = |c_j| + sum_k |G_jk|), v_j is within
+// (2^K + K) u 2 S_j of the exact vertex value (u = 2^-53), so |gJ_j| <= |v_j| + delta_j with
+// delta_j = 4 (2^K + K + 1) u S_j rounded up. The rest is sums and products of non-negative
+// numbers, each within a factor 1 + u of the exact one, so the largest vertex sum times 1 + 1e-12
+// (far past (1 + u)^(n + 5)), plus 1e-300 for underflow, bounds it.
+double gravityTorqueBound(const GravityPieces& P, const Interval& mtop, const VecX<Interval>& mu) {
+  if (P.f.empty()) return kInf;
+  const double mt = mtop.mag();
+  Eigen::VectorXd mus(mu.size());
+  for (Eigen::Index j = 0; j < mu.size(); ++j) mus(j) = mu(j).mag();
+  double worst = 0.0;
+  for (const GravityForm& f : P.f) {
+    const Eigen::Index n = f.c.size();
+    const int K = static_cast<int>(f.G.cols());
+    const std::uint32_t count = std::uint32_t{1} << K;
+    Eigen::VectorXd delta(n), v(n);
+    Interval e2(0.0);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      double sj = std::fabs(f.c(j));
+      for (int k = 0; k < K; ++k) sj = rnd::add_up(sj, std::fabs(f.G(j, k)));
+      delta(j) = rnd::mul_up(4.0 * (static_cast<double>(count) + K + 1) * IAffine::kU, sj);
+      e2 += sqr(Interval(f.e(j)));
+      v(j) = f.c(j);
+      for (int k = 0; k < K; ++k) v(j) -= f.G(j, k);  // the vertex u = (-1, .., -1)
+    }
+    const Eigen::MatrixXd G2 = 2.0 * f.G;  // exact
+    double top = 0.0;
+    std::uint32_t signs = 0;
+    for (std::uint32_t i = 0;; ++i) {
+      double s = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double a = mt * (std::fabs(v(j)) + delta(j)) + mus(j);
+        s += a * a;
+      }
+      if (!(s <= kInf)) return kInf;  // NaN (an overflow): no bound (std::max would skip it)
+      top = std::max(top, s);
+      if (i + 1 == count) break;
+      const int k = __builtin_ctz(i + 1);  // the Gray code's next change: symbol k's sign
+      signs ^= std::uint32_t{1} << k;
+      if ((signs >> k) & 1u)
+        v += G2.col(k);
+      else
+        v -= G2.col(k);
+    }
+    const double b = sqr(sqrt_nonneg(Interval(rnd::add_up(rnd::mul_up(top, 1.0 + 1e-12), 1e-300))) + Interval(mt) * sqrt_nonneg(e2)).hi();
+    if (std::isnan(b)) return kInf;
+    worst = std::max(worst, b);
+  }
+  return worst;
+}
+// gJ on pieces of the box: the piece with the largest bound (mtop = 1, no Coulomb) is halved
+// along the symbol with the largest linear spread, sum_j |G_jk| (the remainder shrinks with the
+// products of the spreads), until `budget` pieces. Empty where the form is not formed: more
+// than 12 symbols (4096 vertices), or an overflow.
+// The pieces alpha_dC's payload cap takes: 8 and 16 gave 11.28 and 11.26 in the Panda's 60 s
+// (41 509 and 34 561 boxes; 11.69 in 49 597 without the forms)
+constexpr int kGravityPieces = 8;
+GravityPieces payloadGravityPieces(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box, int budget) {
+  GravityPieces out;
+  const std::vector<int> vars = gravitySymbols(p, L, box);
+  if (L.payload.body < 0 || vars.size() > 12 || budget < 1) return out;
+  struct Piece {
+    VecX<Interval> b;
+    GravityForm f;
+    double bound;
+    bool operator<(const Piece& o) const { return bound < o.bound; }
+  };
+  const VecX<Interval> none = VecX<Interval>::Constant(L.n, Interval(0.0));
+  auto make = [&](const VecX<Interval>& b) {
+    Piece pc{b, gravityForm(p, L, b, vars), 0.0};
+    GravityPieces one;
+    one.f.push_back(pc.f);
+    pc.bound = gravityTorqueBound(one, Interval(1.0), none);
+    return pc;
+  };
+  try {
+    std::priority_queue<Piece> heap;
+    heap.push(make(box));
+    while (static_cast<int>(heap.size()) < budget) {
+      Piece top = heap.top();
+      const Eigen::MatrixXd& G = top.f.G;
+      int k = -1;
+      double best = 0.0;
+      for (Eigen::Index c = 0; c < G.cols(); ++c) {
+        const double s = G.col(c).cwiseAbs().sum();
+        if (s > best) best = s, k = static_cast<int>(c);
+      }
+      if (k < 0) break;  // nothing left to cut
+      heap.pop();
+      const int i = vars[static_cast<size_t>(k)];
+      const double mid = top.b(i).mid();
+      VecX<Interval> lo = top.b, hi = top.b;
+      lo(i) = Interval(top.b(i).lo(), mid);
+      hi(i) = Interval(mid, top.b(i).hi());
+      heap.push(make(lo));
+      heap.push(make(hi));
+    }
+    out.hull = VecX<Interval>(L.n);
+    bool first = true;
+    while (!heap.empty()) {
+      const GravityForm& f = heap.top().f;
+      for (int j = 0; j < L.n; ++j) out.hull(j) = first ? f.range(j) : hull(out.hull(j), f.range(j));
+      first = false;
+      out.f.push_back(f);
+      heap.pop();
+    }
+  } catch (const std::domain_error&) {  // an overflow, or an interval operation without a bound: none
+    out = GravityPieces{};
+  }
+  return out;
+}
+
 // alpha_dC's payload cap over a box of its layout: ||J||^2 <= j2 and ||a|| <= kappa ||theta_dot||^2
 // at every point of the box (a, J: payloadAccelerationGain's), both +inf where not formed.
 // - j2: the smaller of payloadJacobianNorm2Over (with the Gram matrix's bound) and ||J||_F^2 <=
@@ -1032,7 +1220,8 @@ double payloadJacobianNorm2Over(const PayloadReaches& pr, const IMatrix& J, cons
 struct PayloadCap {
   double j2 = kInf, kappa = kInf;
   std::vector<IMatrix> T;
-  VecX<Interval> gJ;  // payloadColumns' J^T g, one entry per joint (empty where not formed)
+  VecX<Interval> gJ;  // payloadColumns' J^T g, one entry per joint (empty where not formed), met with gravity's hull
+  GravityPieces gravity;  // gJ in affine form on pieces of the box (payloadGravityPieces)
 };
 PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const VecX<Interval>& box) {
   PayloadCap cap;
@@ -1047,6 +1236,9 @@ PayloadCap payloadCapOver(const BoundsProblem& p, const VariableLayout& L, const
   if (cols.gJ.size() > 0) {  // the joints after the payload's body do not move it: 0 there
     cap.gJ = VecX<Interval>::Constant(L.n, Interval(0.0));
     cap.gJ.head(cols.gJ.size()) = cols.gJ;
+    cap.gravity = payloadGravityPieces(p, L, box, kGravityPieces);
+    if (cap.gravity.hull.size() == L.n)
+      for (int j = 0; j < L.n; ++j) cap.gJ(j) = meet(cap.gJ(j), cap.gravity.hull(j));
   }
   cap.j2 = payloadJacobianNorm2Over(pr, payloadJacobian<Interval>(p, L.payload, step, pi), cols);
   const std::vector<double>& d = cols.d;
@@ -2860,6 +3052,16 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
       const std::vector<IMatrix>& crossT = pc.T;
       const bool gmeet = !crossT.empty() && pc.gJ.size() == n;
       const Interval mass = gmeet ? pif(p.uncertainty->payloadMass()) : Interval(0.0);
+      // ||a||^2 <= sum_j (m |gJ_j| + |c_j|)^2 on every Coulomb branch (c_j the Coulomb coefficients,
+      // |Coulomb_j| <= |c_j|), from gJ's affine forms on pieces of the box (gravityTorqueBound)
+      double gravity_bound = kInf;
+      if (gmeet && !pc.gravity.f.empty()) {
+        const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+        const VecX<Interval> c = p.uncertainty->frictionTorque<Interval>(pif, VecX<Interval>::Constant(n, Interval(0.0)), &ones);
+        VecX<Interval> mu(n);
+        for (int j = 0; j < n; ++j) mu(j) = Interval(c(j).mag());
+        gravity_bound = gravityTorqueBound(pc.gravity, Interval(mass.mag()), mu);
+      }
       double worst = -kInf;
       for (const Eigen::VectorXd& sigma : coulombBranches(p, S0, true)) {
         const VecX<Interval> cs = p.uncertainty->frictionTorque<Interval>(pif, VecX<Interval>::Constant(n, Interval(0.0)), &sigma);
@@ -2894,6 +3096,7 @@ double upperDcInner(const BoundsProblem& p, const VariableLayout& L, const VecX<
           const double ag = sqr(mg + sqrt_nonneg(c2)).hi();
           if (ag < Au) Au = ag;
         }
+        if (gravity_bound < Au) Au = gravity_bound;  // not NaN
         // P = 2 sum_j a_j Q_j over the box, at the centre, and dP/dz_s = 2 sum_j (da_j/dz_s Q_j + a_j dQ_j/dz_s)
         Interval lin(0.0);
         IMatrix P = IMatrix::Constant(n, n, Interval(0.0)), Pc = P;
@@ -4775,6 +4978,11 @@ VecX<Interval> testing::payloadGravityOver(const BoundsProblem& p, const VecX<In
   const PayloadCap cap = cstab::payloadCapOver(p, L, box);
   if (cap.gJ.size() != L.n) return VecX<Interval>(0);
   return VecX<Interval>(box(L.n + L.nv + p.uncertainty->payloadMass()) * cap.gJ.array());  // as ballBound forms it
+}
+double testing::payloadGravityBound(const BoundsProblem& p, const VecX<Interval>& box, const VecX<Interval>& mu, int pieces) {
+  const VariableLayout L = layoutOf(p, QuantityKind::AlphaDC);
+  if (box.size() != L.size() || L.payload.body < 0 || mu.size() != L.n) return kInf;
+  return gravityTorqueBound(payloadGravityPieces(p, L, box, pieces), Interval(box(L.n + L.nv + p.uncertainty->payloadMass()).mag()), mu);
 }
 Eigen::VectorXd testing::dcVectorAt(const BoundsProblem& p, const Eigen::VectorXd& z) {
   const VariableLayout L = layoutOf(p, QuantityKind::AlphaDC);

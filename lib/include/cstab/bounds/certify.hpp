@@ -96,6 +96,10 @@ IMatrix payloadCrossForm(const BoundsProblem& p, const VecX<Interval>& box, cons
 // alpha_dC's gravity torques for a point-mass payload over such a box: m J^T g (payloadColumns'
 // gJ, m the box's payload mass); empty where not formed.
 VecX<Interval> payloadGravityOver(const BoundsProblem& p, const VecX<Interval>& box);
+// alpha_dC's bound on sum_j (m |gJ_j| + mu_j)^2 over such a box, gJ = J^T g in affine form on
+// `pieces` pieces of it (payloadGravityPieces, gravityTorqueBound; m the box's largest payload
+// mass, mu_j >= 0); +inf where not formed.
+double payloadGravityBound(const BoundsProblem& p, const VecX<Interval>& box, const VecX<Interval>& mu, int pieces);
 // alpha_dC's vector C-bar(theta, theta_dot) - C_pi(theta, theta_dot) plus friction at z (its
 // layout), in floating point: quantityAt is its norm.
 Eigen::VectorXd dcVectorAt(const BoundsProblem& p, const Eigen::VectorXd& z);
