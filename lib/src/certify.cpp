@@ -1091,7 +1091,8 @@ GravityForm gravityForm(const BoundsProblem& p, const VariableLayout& L, const V
   }
   return f;
 }
-// sup over the pieces of sum_j (mtop |gJ_j| + mu_j)^2 (mtop, mu_j >= 0), from the vertices of each
+// sup over a piece (formTorqueBound; gravityTorqueBound: the largest over the pieces) of
+// sum_j (mtop |gJ_j| + mu_j)^2 (mtop, mu_j >= 0), from the vertices of each
 // piece's cube and the remainders' norm. The vertices are visited in Gray-code order, each from the
 // last by one symbol's sign (v_j += or -= 2 G_jk), in floating point: after at most 2^K + K such
 // additions, each of terms at most 2 S_j in magnitude (S_j = |c_j| + sum_k |G_jk|), v_j is within
@@ -1099,49 +1100,48 @@ GravityForm gravityForm(const BoundsProblem& p, const VariableLayout& L, const V
 // delta_j = 4 (2^K + K + 1) u S_j rounded up. The rest is sums and products of non-negative
 // numbers, each within a factor 1 + u of the exact one, so the largest vertex sum times 1 + 1e-12
 // (far past (1 + u)^(n + 5)), plus 1e-300 for underflow, bounds it.
+double formTorqueBound(const GravityForm& f, double mt, const Eigen::VectorXd& mus) {  // one piece's
+  const Eigen::Index n = f.c.size();
+  const int K = static_cast<int>(f.G.cols());
+  const std::uint32_t count = std::uint32_t{1} << K;
+  Eigen::VectorXd delta(n), v(n);
+  Interval e2(0.0);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double sj = std::fabs(f.c(j));
+    for (int k = 0; k < K; ++k) sj = rnd::add_up(sj, std::fabs(f.G(j, k)));
+    delta(j) = rnd::mul_up(4.0 * (static_cast<double>(count) + K + 1) * IAffine::kU, sj);
+    e2 += sqr(Interval(f.e(j)));
+    v(j) = f.c(j);
+    for (int k = 0; k < K; ++k) v(j) -= f.G(j, k);  // the vertex u = (-1, .., -1)
+  }
+  const Eigen::MatrixXd G2 = 2.0 * f.G;  // exact
+  double top = 0.0;
+  std::uint32_t signs = 0;
+  for (std::uint32_t i = 0;; ++i) {
+    double s = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double a = mt * (std::fabs(v(j)) + delta(j)) + mus(j);
+      s += a * a;
+    }
+    if (!(s <= kInf)) return kInf;  // NaN (an overflow): no bound (std::max would skip it)
+    top = std::max(top, s);
+    if (i + 1 == count) break;
+    const int k = __builtin_ctz(i + 1);  // the Gray code's next change: symbol k's sign
+    signs ^= std::uint32_t{1} << k;
+    if ((signs >> k) & 1u)
+      v += G2.col(k);
+    else
+      v -= G2.col(k);
+  }
+  const double b = sqr(sqrt_nonneg(Interval(rnd::add_up(rnd::mul_up(top, 1.0 + 1e-12), 1e-300))) + Interval(mt) * sqrt_nonneg(e2)).hi();
+  return std::isnan(b) ? kInf : b;
+}
 double gravityTorqueBound(const GravityPieces& P, const Interval& mtop, const VecX<Interval>& mu) {
   if (P.f.empty()) return kInf;
-  const double mt = mtop.mag();
   Eigen::VectorXd mus(mu.size());
   for (Eigen::Index j = 0; j < mu.size(); ++j) mus(j) = mu(j).mag();
   double worst = 0.0;
-  for (const GravityForm& f : P.f) {
-    const Eigen::Index n = f.c.size();
-    const int K = static_cast<int>(f.G.cols());
-    const std::uint32_t count = std::uint32_t{1} << K;
-    Eigen::VectorXd delta(n), v(n);
-    Interval e2(0.0);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      double sj = std::fabs(f.c(j));
-      for (int k = 0; k < K; ++k) sj = rnd::add_up(sj, std::fabs(f.G(j, k)));
-      delta(j) = rnd::mul_up(4.0 * (static_cast<double>(count) + K + 1) * IAffine::kU, sj);
-      e2 += sqr(Interval(f.e(j)));
-      v(j) = f.c(j);
-      for (int k = 0; k < K; ++k) v(j) -= f.G(j, k);  // the vertex u = (-1, .., -1)
-    }
-    const Eigen::MatrixXd G2 = 2.0 * f.G;  // exact
-    double top = 0.0;
-    std::uint32_t signs = 0;
-    for (std::uint32_t i = 0;; ++i) {
-      double s = 0.0;
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const double a = mt * (std::fabs(v(j)) + delta(j)) + mus(j);
-        s += a * a;
-      }
-      if (!(s <= kInf)) return kInf;  // NaN (an overflow): no bound (std::max would skip it)
-      top = std::max(top, s);
-      if (i + 1 == count) break;
-      const int k = __builtin_ctz(i + 1);  // the Gray code's next change: symbol k's sign
-      signs ^= std::uint32_t{1} << k;
-      if ((signs >> k) & 1u)
-        v += G2.col(k);
-      else
-        v -= G2.col(k);
-    }
-    const double b = sqr(sqrt_nonneg(Interval(rnd::add_up(rnd::mul_up(top, 1.0 + 1e-12), 1e-300))) + Interval(mt) * sqrt_nonneg(e2)).hi();
-    if (std::isnan(b)) return kInf;
-    worst = std::max(worst, b);
-  }
+  for (const GravityForm& f : P.f) worst = std::max(worst, formTorqueBound(f, mtop.mag(), mus));
   return worst;
 }
 // gJ on pieces of the box: the piece with the largest bound (mtop = 1, no Coulomb) is halved
@@ -1161,12 +1161,10 @@ GravityPieces payloadGravityPieces(const BoundsProblem& p, const VariableLayout&
     double bound;
     bool operator<(const Piece& o) const { return bound < o.bound; }
   };
-  const VecX<Interval> none = VecX<Interval>::Constant(L.n, Interval(0.0));
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(L.n);
   auto make = [&](const VecX<Interval>& b) {
     Piece pc{b, gravityForm(p, L, b, vars), 0.0};
-    GravityPieces one;
-    one.f.push_back(pc.f);
-    pc.bound = gravityTorqueBound(one, Interval(1.0), none);
+    pc.bound = formTorqueBound(pc.f, 1.0, none);
     return pc;
   };
   try {
